@@ -1,0 +1,80 @@
+# pbxshock build. Two flavours, chosen at configure time with PBX_BACKEND:
+#   OpenMP (default): the OpenMP+Serial Trilinos built by scripts/setup_deps.sh (PBX_TRILINOS_PREFIX)
+#   Serial:           Debian's binary Trilinos packages (Serial-only Kokkos)
+cmake_minimum_required(VERSION 3.20)
+project(pbxshock VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_CXX_FLAGS_DEBUG "-O0 -g -DPBX_DEBUG")
+
+set(PBX_BACKEND "OpenMP" CACHE STRING "Kokkos execution space flavour: OpenMP or Serial")
+set_property(CACHE PBX_BACKEND PROPERTY STRINGS OpenMP Serial)
+set(PBX_TRILINOS_PREFIX "/opt/pbxshock-deps/trilinos-openmp" CACHE PATH "Prefix of the OpenMP Trilinos build")
+option(PBX_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PBX_BUILD_PERF "Build the Google Benchmark suite" ON)
+
+find_package(MPI REQUIRED COMPONENTS C CXX)
+set(HDF5_PREFER_PARALLEL ON)
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "pbxshock needs a parallel (MPI) HDF5: install libhdf5-openmpi-dev")
+endif()
+
+# Trilinos: point CMake at exactly one stack, so that the other's KokkosCore_config.h can
+# never enter the compile line and silently switch the execution space.
+add_library(pbx_trilinos INTERFACE)
+if(PBX_BACKEND STREQUAL "OpenMP")
+  find_package(Kokkos REQUIRED PATHS "${PBX_TRILINOS_PREFIX}" NO_DEFAULT_PATH)
+  find_package(Tpetra REQUIRED PATHS "${PBX_TRILINOS_PREFIX}" NO_DEFAULT_PATH)
+  set(PBX_KOKKOS_CONFIG "${PBX_TRILINOS_PREFIX}/include/KokkosCore_config.h")
+  target_link_libraries(pbx_trilinos INTERFACE Kokkos::kokkos ${Tpetra_LIBRARIES})
+elseif(PBX_BACKEND STREQUAL "Serial")
+  # Debian's Kokkos::kokkos target names a missing include directory; use the variables.
+  find_package(Tpetra REQUIRED PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/Tpetra NO_DEFAULT_PATH)
+  set(PBX_KOKKOS_CONFIG "/usr/include/trilinos/KokkosCore_config.h")
+  target_include_directories(pbx_trilinos SYSTEM INTERFACE ${Tpetra_INCLUDE_DIRS} ${Tpetra_TPL_INCLUDE_DIRS})
+  target_link_libraries(pbx_trilinos INTERFACE ${Tpetra_LIBRARIES} ${Tpetra_TPL_LIBRARIES})
+else()
+  message(FATAL_ERROR "PBX_BACKEND must be OpenMP or Serial, not '${PBX_BACKEND}'")
+endif()
+file(READ "${PBX_KOKKOS_CONFIG}" _kokkos_config)
+if(PBX_BACKEND STREQUAL "OpenMP" AND NOT _kokkos_config MATCHES "#define KOKKOS_ENABLE_OPENMP")
+  message(FATAL_ERROR "${PBX_KOKKOS_CONFIG} has no OpenMP backend: run scripts/setup_deps.sh")
+endif()
+message(STATUS "pbxshock: ${PBX_BACKEND} flavour, Kokkos config ${PBX_KOKKOS_CONFIG}")
+
+# The library is built from one source list; pbx_add_library makes a copy per execution space.
+file(GLOB PBX_KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/kernels/*/*.cpp)
+file(GLOB PBX_HOST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*.cpp)
+
+function(pbx_add_library name)
+  add_library(${name} STATIC ${PBX_KERNEL_SOURCES} ${PBX_HOST_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/kernels ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${name} PUBLIC pbx_trilinos MPI::MPI_CXX HDF5::HDF5)
+  target_compile_options(${name} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+endfunction()
+
+pbx_add_library(pbxshock_lib)
+add_executable(pbxshock drivers/pbxshock.cpp)
+target_link_libraries(pbxshock PRIVATE pbxshock_lib)
+
+if(PBX_BACKEND STREQUAL "OpenMP")
+  # A Serial-space twin of the OpenMP build, so one build can check OpenMP == Serial.
+  pbx_add_library(pbxshock_lib_serial_space)
+  target_compile_definitions(pbxshock_lib_serial_space PUBLIC PBX_FORCE_SERIAL)
+  add_executable(pbxshock_serial_space drivers/pbxshock.cpp)
+  target_link_libraries(pbxshock_serial_space PRIVATE pbxshock_lib_serial_space)
+endif()
+
+if(PBX_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(unit_tests)
+endif()
+if(PBX_BUILD_PERF)
+  add_subdirectory(perf)
+endif()

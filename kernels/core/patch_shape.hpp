@@ -1,0 +1,33 @@
+// The index shape shared by every patch of a mesh: interior cells per direction and ghost
+// layers per direction (zero in directions the run does not use, so nk = 1 in 2D).
+#pragma once
+#include "core/par_for.hpp"
+#include "core/types.hpp"
+
+namespace pbxshock {
+
+struct PatchShape {
+  int dim = 2;
+  int n[3] = {16, 16, 1};   // interior cells per direction
+  int ng[3] = {3, 3, 0};    // ghost layers per direction
+
+  KOKKOS_INLINE_FUNCTION int total(int d) const { return n[d] + 2 * ng[d]; }
+  KOKKOS_INLINE_FUNCTION int interior_cells() const { return n[0] * n[1] * n[2]; }
+  KOKKOS_INLINE_FUNCTION int total_cells() const { return total(0) * total(1) * total(2); }
+  // First and one-past-last interior index in direction d.
+  KOKKOS_INLINE_FUNCTION int begin(int d) const { return ng[d]; }
+  KOKKOS_INLINE_FUNCTION int end(int d) const { return ng[d] + n[d]; }
+};
+
+// Geometry of one patch: lower corner of its interior and the cell size.
+struct PatchGeometry {
+  Real x0[3] = {0, 0, 0};
+  Real dx[3] = {1, 1, 1};
+};
+
+// The interior cells of all np patches.
+inline IndexBox interior_box(int np, const PatchShape& s) {
+  return IndexBox{np, s.begin(2), s.end(2), s.begin(1), s.end(1), s.begin(0), s.end(0)};
+}
+
+}  // namespace pbxshock

@@ -1,0 +1,52 @@
+// The single ghost-fill kernel over (ghost-map entry): same-level copies, periodic wraps,
+// outflow, reflecting walls and the piston all go through it.
+#include "core/par_for.hpp"
+#include "core/variables.hpp"
+#include "ghost/ghost_map.hpp"
+
+namespace pbxshock {
+
+void fill_ghosts(const GhostMap& map, const Pack5& u) {
+  const IntView2 e = map.entries;
+  const RealView1 side_velocity = map.side_velocity;
+  const int nv = int(u.extent(1));
+  const long ncell = long(u.extent(2)) * u.extent(3) * u.extent(4);
+  const RealView1 recv = map.recv_buffer;
+  Real* data = u.data();
+  par_for_1d("fill_ghosts", map.size(), KOKKOS_LAMBDA(const long n) {
+    const long dst = long(e(n, ghost_col::dst_patch)) * nv * ncell + e(n, ghost_col::dst_cell);
+    const int src_patch = e(n, ghost_col::src_patch);
+    const int ops = e(n, ghost_col::ops);
+    if (src_patch == remote_source) {
+      const long slot = long(e(n, ghost_col::src_cell)) * nv;
+      for (int v = 0; v < nv; ++v) data[dst + v * ncell] = recv(slot + v);
+    } else {
+      const long src = long(src_patch) * nv * ncell + e(n, ghost_col::src_cell);
+      for (int v = 0; v < nv; ++v) data[dst + v * ncell] = data[src + v * ncell];
+    }
+    for (int d = 0; d < 3; ++d)
+      if (ops & (1 << d)) data[dst + cons::momentum(d) * ncell] *= -1.0;
+    const int piston = (ops & ghost_op::piston_mask) >> ghost_op::piston_shift;
+    if (piston) {
+      // Prescribe the normal velocity, keep density and specific internal energy.
+      const int side = piston - 1, d = side / 2;
+      const Real rho = data[dst + cons::density * ncell];
+      const Real m_old = data[dst + cons::momentum(d) * ncell];
+      const Real m_new = rho * side_velocity(side);
+      data[dst + cons::momentum(d) * ncell] = m_new;
+      data[dst + cons::energy * ncell] += 0.5 * (m_new * m_new - m_old * m_old) / rho;
+    }
+  });
+}
+
+void pack_halo_sends(const IntView2& send_entries, const Pack5& u, const RealView1& send_buffer) {
+  const int nv = int(u.extent(1));
+  const long ncell = long(u.extent(2)) * u.extent(3) * u.extent(4);
+  const Real* data = u.data();
+  par_for_1d("pack_halo_sends", long(send_entries.extent(0)), KOKKOS_LAMBDA(const long n) {
+    const long src = long(send_entries(n, 0)) * nv * ncell + send_entries(n, 1);
+    for (int v = 0; v < nv; ++v) send_buffer(n * nv + v) = data[src + v * ncell];
+  });
+}
+
+}  // namespace pbxshock

@@ -1,0 +1,43 @@
+// The ghost map: one entry per ghost cell of every patch, naming where its value comes from
+// and what to do to it on the way. Built on the host from the quadtree's neighbour tables and
+// the boundary conditions (src/mesh/ghost_map_builder), filled on the device by one kernel.
+#pragma once
+#include "core/types.hpp"
+
+namespace pbxshock {
+
+namespace ghost_op {
+// Bits 0..2: negate the momentum component normal to a reflecting wall in x, y, z.
+constexpr int flip_x = 1 << 0;
+constexpr int flip_y = 1 << 1;
+constexpr int flip_z = 1 << 2;
+// Bits 3..5: 1 + index of the piston side (0..5 = x-,x+,y-,y+,z-,z+) whose prescribed velocity
+// replaces the normal velocity (zero gradient for everything else, internal energy kept).
+constexpr int piston_shift = 3;
+constexpr int piston_mask = 7 << piston_shift;
+}  // namespace ghost_op
+
+// Column layout of GhostMap::entries.
+namespace ghost_col {
+constexpr int dst_patch = 0, dst_cell = 1, src_patch = 2, src_cell = 3, ops = 4, count = 5;
+}
+
+// src_patch == remote_source: the value was received from another rank and sits in
+// recv_buffer at slot src_cell (nvar consecutive values per slot).
+constexpr int remote_source = -1;
+
+struct GhostMap {
+  IntView2 entries;          // (n, ghost_col::count); cells are flat (k, j, i) offsets
+  RealView1 side_velocity;   // (6): inflow normal velocity of each side's piston
+  RealView1 recv_buffer;     // values received from other ranks
+  long size() const { return long(entries.extent(0)); }
+};
+
+// Fills every ghost cell of `u` (patch, var, k, j, i) from the map (after any receive).
+void fill_ghosts(const GhostMap& map, const Pack5& u);
+
+// Copies the cells other ranks need into `send_buffer`: send_entries is (n, 2) with the local
+// source patch and flat cell; nvar consecutive values per entry.
+void pack_halo_sends(const IntView2& send_entries, const Pack5& u, const RealView1& send_buffer);
+
+}  // namespace pbxshock

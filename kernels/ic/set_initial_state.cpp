@@ -1,0 +1,27 @@
+// Kernel that evaluates the initial condition at every interior cell centre.
+#include "ic/set_initial_state.hpp"
+
+#include "core/variables.hpp"
+
+namespace pbxshock {
+
+void set_initial_state(const InitialCondition& ic, const EosParams& eos, const PatchShape& shape,
+                       const RealView2& x0, const RealView2& dx, const Pack5& u) {
+  const int ng0 = shape.ng[0], ng1 = shape.ng[1], ng2 = shape.ng[2];
+  par_for("set_initial_state", interior_box(int(u.extent(0)), shape), KOKKOS_LAMBDA(int p, int k, int j, int i) {
+    const int idx[3] = {i - ng0, j - ng1, k - ng2};
+    Real x[3];
+    for (int d = 0; d < 3; ++d) x[d] = x0(p, d) + (idx[d] + 0.5) * dx(p, d);
+    const FlowState s = initial_state(ic, x);
+    const Real e = eos_internal_energy(eos, s.rho, s.p);
+    u(p, cons::density, k, j, i) = s.rho;
+    Real kinetic = 0;
+    for (int d = 0; d < 3; ++d) {
+      u(p, cons::momentum(d), k, j, i) = s.rho * s.u[d];
+      kinetic += 0.5 * s.rho * s.u[d] * s.u[d];
+    }
+    u(p, cons::energy, k, j, i) = s.rho * e + kinetic;
+  });
+}
+
+}  // namespace pbxshock

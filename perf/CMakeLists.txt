@@ -1,0 +1,1 @@
+# Google Benchmark suite (see perf/README in docs)

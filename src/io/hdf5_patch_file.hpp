@@ -1,0 +1,31 @@
+// Parallel HDF5 files of patch data. Layout (see docs/output.md):
+//   attributes on /: time, step, dimensions, patch_cells (3), ghosts (3), format
+//   /patches/level (np), /patches/logical_location (np,3), /patches/x0 (np,3), /patches/dx (np,3)
+//   /fields/<name> (np, nk, nj, ni): interior cells, one dataset per variable
+// Every rank writes the contiguous block of patches it owns (one hyperslab each).
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.hpp"
+
+namespace pbxshock {
+
+// Fields to write: name -> (pack, variable index within the pack).
+struct PackField {
+  std::string name;
+  Pack5 pack;
+  int var;
+};
+
+// Writes a field file. Scalars go in as double attributes on the root group.
+void write_patch_file(const std::string& path, const Mesh& mesh, const std::vector<PackField>& fields,
+                      const std::map<std::string, double>& attributes);
+
+// Reads the named fields' interior cells back into packs (checkpoint restart) and returns the
+// root attributes. Throws RunError if the file's patch layout differs from `mesh`.
+std::map<std::string, double> read_patch_file(const std::string& path, const Mesh& mesh,
+                                              const std::vector<PackField>& fields);
+
+}  // namespace pbxshock

@@ -1,0 +1,81 @@
+// Line-probe sampling: each rank gathers the points inside its patches on the device, then a
+// sum-reduction assembles every point on rank 0 (each point is owned by exactly one rank).
+#include "io/line_probes.hpp"
+
+#include <mpi.h>
+
+#include <cmath>
+
+#include "output/derived_fields.hpp"
+
+namespace pbxshock {
+
+LinePlotProbes::LinePlotProbes(const std::vector<ProbeSpec>& specs, const Mesh& mesh, const std::string& dir,
+                               long restart_step) {
+  const auto& s = mesh.shape();
+  const auto& m = mesh.spec();
+  std::string header = "step,time,s,x,y,z";
+  for (const char* f : output_field_names) header += std::string(",") + f;
+  for (const auto& spec : specs) {
+    Probe pr;
+    pr.spec = spec;
+    pr.csv = std::make_unique<CsvSeries>(dir + "/probe_" + spec.name + ".csv", header, restart_step, mesh.rank() == 0);
+    std::vector<std::array<int, 4>> cells;
+    const double length = std::sqrt(std::pow(spec.end[0] - spec.start[0], 2) + std::pow(spec.end[1] - spec.start[1], 2) +
+                                    std::pow(spec.end[2] - spec.start[2], 2));
+    for (int n = 0; n < spec.points; ++n) {
+      const double f = spec.points == 1 ? 0.0 : double(n) / (spec.points - 1);
+      double x[3];
+      for (int d = 0; d < 3; ++d) {
+        x[d] = spec.start[d] + f * (spec.end[d] - spec.start[d]);
+        pr.x[d].push_back(x[d]);
+      }
+      pr.s.push_back(f * length);
+      // Nearest base-level cell, then the patch that holds it.
+      LogicalLocation loc;
+      int local[3];
+      for (int d = 0; d < 3; ++d) {
+        const long ncell = m.cells[d];
+        long c = long(std::floor((x[d] - m.lo[d]) / (m.hi[d] - m.lo[d]) * ncell));
+        c = std::min(std::max(c, 0L), ncell - 1);
+        loc.lx[d] = c / s.n[d];
+        local[d] = int(c - loc.lx[d] * s.n[d]) + s.ng[d];
+      }
+      const int gid = mesh.tree().find(loc);
+      const auto& mine = mesh.local_gids();
+      const auto it = std::lower_bound(mine.begin(), mine.end(), gid);
+      if (it == mine.end() || *it != gid) continue;
+      cells.push_back({int(it - mine.begin()), local[2], local[1], local[0]});
+      pr.point_of_cell.push_back(n);
+    }
+    pr.cells = IntView2("probe_cells", cells.size(), 4);
+    auto h = Kokkos::create_mirror_view(pr.cells);
+    for (size_t n = 0; n < cells.size(); ++n)
+      for (int c = 0; c < 4; ++c) h(n, c) = cells[n][c];
+    Kokkos::deep_copy(pr.cells, h);
+    pr.values = RealView2("probe_values", cells.size(), num_output_fields);
+    probes_.push_back(std::move(pr));
+  }
+}
+
+void LinePlotProbes::sample(long step, double time, const EosParams& eos, const Pack5& u) {
+  for (auto& pr : probes_) {
+    if (step % pr.spec.every != 0) continue;
+    gather_output_fields(eos, u, pr.cells, pr.values);
+    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pr.values);
+    std::vector<double> mine(size_t(pr.spec.points) * num_output_fields, 0.0), all(mine.size(), 0.0);
+    for (size_t c = 0; c < pr.point_of_cell.size(); ++c)
+      for (int f = 0; f < num_output_fields; ++f) mine[pr.point_of_cell[c] * num_output_fields + f] = h(c, f);
+    MPI_Reduce(mine.data(), all.data(), int(all.size()), MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
+    if (!pr.csv->writer()) continue;
+    auto& out = pr.csv->row();
+    for (int n = 0; n < pr.spec.points; ++n) {
+      out << step << "," << time << "," << pr.s[n] << "," << pr.x[0][n] << "," << pr.x[1][n] << "," << pr.x[2][n];
+      for (int f = 0; f < num_output_fields; ++f) out << "," << all[n * num_output_fields + f];
+      out << "\n";
+    }
+    pr.csv->flush();
+  }
+}
+
+}  // namespace pbxshock

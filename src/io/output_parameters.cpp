@@ -1,0 +1,73 @@
+// Deck interface of the outputs: directory, field dumps, time series, progress, checkpoints,
+// restart, and the line probes.
+#include <cmath>
+
+#include "core/error.hpp"
+#include "run/run_config.hpp"
+
+namespace pbxshock {
+
+ListSpec output_parameters() {
+  ListSpec out;
+  out.name = "Output";
+  out.doc = "Where and how often results are written. The directory receives the defaulted deck, HDF5/XDMF fields, "
+            "the time series, probe files and checkpoints.";
+  out.text("directory", "output", "Output directory (created if missing).")
+      .real("field_interval", 0, "s", "Simulated time between HDF5 field dumps (0: initial and final fields only).", 0)
+      .integer("history_every", 1, "Steps between rows of the time series history.csv.", 1, 1000000000)
+      .integer("progress_every", 10, "Steps between progress lines on standard output.", 1, 1000000000)
+      .integer("checkpoint_every", 0, "Steps between checkpoints (0: only the final one, always written).", 0, 1000000000)
+      .text("restart_from", "", "Checkpoint file to restart from (\"\" for a fresh start). The rest of the deck must "
+                                "describe the same mesh.");
+  auto probe = std::make_shared<ListSpec>();
+  probe->name = "<probe name>";
+  probe->doc = "A line probe: `points` equally spaced samples from start to end (nearest cell), every `every` steps, "
+               "written to probe_<name>.csv.";
+  const char* axes[3] = {"x", "y", "z"};
+  for (int d = 0; d < 3; ++d) probe->real(std::string("start_") + axes[d], 0, "m", std::string("Start point, ") + axes[d] + ".");
+  for (int d = 0; d < 3; ++d) probe->real(std::string("end_") + axes[d], 0, "m", std::string("End point, ") + axes[d] + ".");
+  probe->integer("points", 100, "Number of samples along the line.", 1, 1000000).integer("every", 10, "Steps between samples.", 1, 1000000000);
+  ListSpec probes;
+  probes.name = "Probes";
+  probes.doc = "Line probes, one sublist each with a name of your choice.";
+  probes.item = probe;
+  ListSpec both;
+  both.sublist(out).sublist(probes);
+  return both;
+}
+
+OutputConfig read_output(const Teuchos::ParameterList& p, const Teuchos::ParameterList& probes, const MeshSpec& mesh) {
+  OutputConfig o;
+  o.directory = p.get<std::string>("directory");
+  if (o.directory.empty()) throw InputError("Output/directory: must not be empty");
+  o.field_interval = p.get<double>("field_interval");
+  o.history_every = p.get<int>("history_every");
+  o.progress_every = p.get<int>("progress_every");
+  o.checkpoint_every = p.get<int>("checkpoint_every");
+  o.restart_from = p.get<std::string>("restart_from");
+  const char* axes[3] = {"x", "y", "z"};
+  for (auto it = probes.begin(); it != probes.end(); ++it) {
+    const std::string name = probes.name(it);
+    const auto& q = probes.sublist(name);
+    ProbeSpec s;
+    s.name = name;
+    for (char c : name)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-')
+        throw InputError("Probes/" + name + ": a probe name may hold only letters, digits, '_' and '-'");
+    for (int d = 0; d < 3; ++d) {
+      s.start[d] = q.get<double>(std::string("start_") + axes[d]);
+      s.end[d] = q.get<double>(std::string("end_") + axes[d]);
+      if (d >= mesh.dim) { s.start[d] = s.end[d] = 0.5 * (mesh.lo[d] + mesh.hi[d]); continue; }
+      for (double v : {s.start[d], s.end[d]})
+        if (v < mesh.lo[d] || v > mesh.hi[d])
+          throw InputError("Probes/" + name + ": the line leaves the domain along " + axes[d] + " (" + std::to_string(v) +
+                           " m is outside [" + std::to_string(mesh.lo[d]) + ", " + std::to_string(mesh.hi[d]) + "])");
+    }
+    s.points = q.get<int>("points");
+    s.every = q.get<int>("every");
+    o.probes.push_back(s);
+  }
+  return o;
+}
+
+}  // namespace pbxshock

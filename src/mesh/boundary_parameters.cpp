@@ -1,0 +1,40 @@
+// Deck interface of the physical boundary conditions.
+#include "core/error.hpp"
+#include "run/run_config.hpp"
+
+namespace pbxshock {
+
+ListSpec boundary_parameters() {
+  ListSpec s;
+  s.name = "Boundary";
+  s.doc = "Boundary condition of each side of the domain. `piston` drives material into the domain with the "
+          "speed `piston_speed` normal to that side (zero gradient for the other variables; the supported shock of SPEC §5).";
+  const std::vector<std::string> kinds{"outflow", "reflecting", "periodic", "piston"};
+  for (int side = 0; side < 6; ++side)
+    s.choice(side_name(side), "outflow", kinds, std::string("Condition on the ") + side_name(side) + " side.");
+  s.real("piston_speed", 0, "m/s", "Speed of the material pushed in through every `piston` side (Up).", 0);
+  return s;
+}
+
+BoundaryConditions read_boundaries(const Teuchos::ParameterList& p, int dim) {
+  BoundaryConditions bc;
+  for (int side = 0; side < 6; ++side) {
+    const auto k = p.get<std::string>(side_name(side));
+    bc.kind[side] = k == "reflecting" ? BoundaryKind::reflecting
+                    : k == "periodic" ? BoundaryKind::periodic
+                    : k == "piston"   ? BoundaryKind::piston
+                                      : BoundaryKind::outflow;
+    if (bc.kind[side] == BoundaryKind::piston) bc.piston_speed[side] = p.get<double>("piston_speed");
+  }
+  for (int d = 0; d < dim; ++d) {
+    const bool lo = bc.kind[2 * d] == BoundaryKind::periodic, hi = bc.kind[2 * d + 1] == BoundaryKind::periodic;
+    if (lo != hi)
+      throw InputError(std::string("Boundary/") + side_name(lo ? 2 * d + 1 : 2 * d) + ": must be periodic because Boundary/" +
+                       side_name(lo ? 2 * d : 2 * d + 1) + " is periodic");
+  }
+  // Unused directions copy the single layer of cells (no ghosts there anyway).
+  for (int d = dim; d < 3; ++d) bc.kind[2 * d] = bc.kind[2 * d + 1] = BoundaryKind::outflow;
+  return bc;
+}
+
+}  // namespace pbxshock

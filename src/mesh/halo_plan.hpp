@@ -1,0 +1,14 @@
+// Builds the halo plan (ghost map plus MPI send/receive lists) and runs the exchange.
+#pragma once
+#include "mesh/mesh.hpp"
+
+namespace pbxshock {
+
+HaloPlan build_halo_plan(const Quadtree& tree, const PatchShape& shape, const BoundaryConditions& bc,
+                         int rank, int nvar);
+
+// Fills all ghost cells of `u`: packs and exchanges off-rank cells over MPI, then runs the
+// one ghost-fill kernel for on-rank copies, received cells and physical boundaries.
+void exchange_halos(HaloPlan& plan, const Pack5& u);
+
+}  // namespace pbxshock

@@ -1,0 +1,61 @@
+// Mesh construction: checks the patch tiling, builds the tree and this rank's patch geometry.
+#include "mesh/mesh.hpp"
+
+#include "core/error.hpp"
+#include "core/variables.hpp"
+#include "mesh/halo_plan.hpp"
+
+namespace pbxshock {
+
+namespace {
+PatchShape make_shape(const MeshSpec& m) {
+  PatchShape s;
+  s.dim = m.dim;
+  for (int d = 0; d < 3; ++d) {
+    s.n[d] = d < m.dim ? m.patch_cells[d] : 1;
+    s.ng[d] = d < m.dim ? eno3_ghosts : 0;
+  }
+  return s;
+}
+
+std::array<long, 3> root_patches(const MeshSpec& m) {
+  std::array<long, 3> r{1, 1, 1};
+  for (int d = 0; d < m.dim; ++d) r[d] = m.cells[d] / m.patch_cells[d];
+  return r;
+}
+}  // namespace
+
+Mesh::Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nranks)
+    : spec_(spec),
+      shape_(make_shape(spec)),
+      tree_(spec.dim, root_patches(spec), {bc.periodic(0), bc.periodic(1), bc.periodic(2)}, nranks),
+      rank_(rank) {
+  local_gids_ = tree_.owned_by(rank);
+  if (local_gids_.empty())
+    throw InputError("Mesh: rank " + std::to_string(rank) + " owns no patch; use fewer ranks or smaller patches");
+  dx_ = RealView2("patch_dx", local_gids_.size(), 3);
+  volume_ = RealView1("patch_cell_volume", local_gids_.size());
+  auto hdx = Kokkos::create_mirror_view(dx_);
+  auto hvol = Kokkos::create_mirror_view(volume_);
+  for (size_t lp = 0; lp < local_gids_.size(); ++lp) {
+    const auto& loc = tree_.node(local_gids_[lp]).loc;
+    PatchGeometry g;
+    double vol = 1;
+    for (int d = 0; d < 3; ++d) {
+      const long level_cells = tree_.patches_at_level(loc.level)[d] * shape_.n[d];
+      g.dx[d] = (spec.hi[d] - spec.lo[d]) / double(level_cells);
+      g.x0[d] = spec.lo[d] + loc.lx[d] * shape_.n[d] * g.dx[d];
+      hdx(lp, d) = g.dx[d];
+      if (d < spec.dim) vol *= g.dx[d];
+    }
+    hvol(lp) = vol;
+    geometry_.push_back(g);
+  }
+  Kokkos::deep_copy(dx_, hdx);
+  Kokkos::deep_copy(volume_, hvol);
+  halo_ = build_halo_plan(tree_, shape_, bc, rank, cons::count);
+}
+
+long Mesh::global_cells() const { return long(tree_.size()) * shape_.interior_cells(); }
+
+}  // namespace pbxshock

@@ -1,0 +1,64 @@
+// The mesh of one rank: the replicated quadtree, the patch shape, this rank's patches with
+// their geometry (mirrored to small device views), and the halo plan that fills ghosts.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "core/patch_shape.hpp"
+#include "ghost/ghost_map.hpp"
+#include "mesh/boundary.hpp"
+#include "mesh/quadtree.hpp"
+
+namespace pbxshock {
+
+struct MeshSpec {
+  int dim = 2;
+  std::array<long, 3> cells{64, 64, 1};      // base-level cells per direction
+  std::array<int, 3> patch_cells{16, 16, 1};
+  std::array<double, 3> lo{0, 0, 0}, hi{1, 1, 1};  // m
+};
+
+// Messages to and from one other rank.
+struct HaloPeer {
+  int rank;
+  long offset;  // first entry in the send (or receive) list
+  long count;   // entries
+};
+
+struct HaloPlan {
+  GhostMap map;
+  IntView2 send_entries;  // (n, 2): local patch, flat cell
+  RealView1 send_buffer;
+  std::vector<HaloPeer> sends, recvs;
+};
+
+class Mesh {
+ public:
+  Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nranks);
+
+  const MeshSpec& spec() const { return spec_; }
+  const PatchShape& shape() const { return shape_; }
+  const Quadtree& tree() const { return tree_; }
+  int rank() const { return rank_; }
+  int num_local() const { return int(local_gids_.size()); }
+  const std::vector<int>& local_gids() const { return local_gids_; }
+  long global_cells() const;
+  // Host-side geometry of local patch lp.
+  const PatchGeometry& geometry(int lp) const { return geometry_[lp]; }
+  RealView2 dx() const { return dx_; }              // (local patch, dir) on the device
+  RealView1 cell_volume() const { return volume_; } // (local patch)
+  HaloPlan& halo() { return halo_; }
+
+ private:
+  MeshSpec spec_;
+  PatchShape shape_;
+  Quadtree tree_;
+  int rank_;
+  std::vector<int> local_gids_;
+  std::vector<PatchGeometry> geometry_;
+  RealView2 dx_;
+  RealView1 volume_;
+  HaloPlan halo_;
+};
+
+}  // namespace pbxshock

@@ -1,0 +1,115 @@
+// Deck interface of the initial conditions: the kind, and one sublist of constants per kind.
+#include "core/error.hpp"
+#include "run/run_config.hpp"
+
+namespace pbxshock {
+
+namespace {
+void add_state(ListSpec& s, const std::string& prefix, const std::string& where, double rho, double p,
+               bool transverse_velocities) {
+  s.real(prefix + "density", rho, "kg/m^3", "Density " + where + ".", 0, 1e30, true);
+  if (transverse_velocities) {
+    s.real(prefix + "velocity_x", 0, "m/s", "x velocity " + where + ".")
+        .real(prefix + "velocity_y", 0, "m/s", "y velocity " + where + ".")
+        .real(prefix + "velocity_z", 0, "m/s", "z velocity " + where + ".");
+  } else {
+    s.real(prefix + "velocity", 0, "m/s", "Velocity along the tube " + where + ".");
+  }
+  s.real(prefix + "pressure", p, "Pa", "Pressure " + where + ".");
+}
+
+FlowState read_state(const Teuchos::ParameterList& p, const std::string& path, const std::string& prefix,
+                     const EosParams& eos, int normal = -1) {
+  FlowState s;
+  s.rho = p.get<double>(prefix + "density");
+  s.p = p.get<double>(prefix + "pressure");
+  if (normal >= 0) {
+    s.u[normal] = p.get<double>(prefix + "velocity");
+  } else {
+    s.u[0] = p.get<double>(prefix + "velocity_x");
+    s.u[1] = p.get<double>(prefix + "velocity_y");
+    s.u[2] = p.get<double>(prefix + "velocity_z");
+  }
+  if (!(s.p + eos.p_inf > 0))
+    throw InputError(path + "/" + prefix + "pressure: " + std::to_string(s.p) +
+                     " Pa is not admissible; the EOS needs pressure + p_inf > 0");
+  return s;
+}
+
+const char* quadrant_names[4] = {"NE", "NW", "SW", "SE"};
+}  // namespace
+
+ListSpec initial_condition_parameters() {
+  ListSpec s;
+  s.name = "Initial Condition";
+  s.doc = "The state at t = 0; only the sublist of the chosen `type` is read.";
+  s.choice("type", "uniform", {"uniform", "shock_tube", "quadrants", "isentropic_vortex"}, "Kind of initial condition.");
+  ListSpec uniform;
+  uniform.name = "Uniform";
+  uniform.doc = "A uniform state.";
+  add_state(uniform, "", "everywhere", 1, 1e5, true);
+  ListSpec tube;
+  tube.name = "Shock Tube";
+  tube.doc = "A planar Riemann problem: two uniform states separated at `position` along `direction`.";
+  tube.choice("direction", "x", {"x", "y", "z"}, "Axis normal to the initial discontinuity.")
+      .real("position", 0.5, "m", "Position of the discontinuity along `direction`.");
+  add_state(tube, "low_", "on the low-coordinate side", 1, 1, false);
+  add_state(tube, "high_", "on the high-coordinate side", 0.125, 0.1, false);
+  ListSpec quad;
+  quad.name = "Quadrants";
+  quad.doc = "Four uniform states meeting at (x_split, y_split): the 2D Riemann problems of Lax & Liu (1998).";
+  quad.real("x_split", 0.5, "m", "x of the corner where the quadrants meet.").real("y_split", 0.5, "m", "y of the corner.");
+  for (const char* q : quadrant_names) add_state(quad, std::string(q) + "_", std::string("in the ") + q + " quadrant", 1, 1, true);
+  ListSpec vortex;
+  vortex.name = "Isentropic Vortex";
+  vortex.doc = "The isentropic vortex of Yee et al. (1999) in nondimensional units: ambient density, pressure "
+               "and temperature 1, carried by a uniform velocity. Use the ideal gas with the same gamma.";
+  vortex.real("strength", 5, "", "Vortex strength beta.", 0)
+      .real("x_center", 5, "m", "Initial centre, x.")
+      .real("y_center", 5, "m", "Initial centre, y.")
+      .real("velocity_x", 1, "m/s", "Ambient x velocity.")
+      .real("velocity_y", 1, "m/s", "Ambient y velocity.");
+  s.sublist(uniform).sublist(tube).sublist(quad).sublist(vortex);
+  return s;
+}
+
+InitialCondition read_initial_condition(const Teuchos::ParameterList& p, const EosParams& eos, int dim) {
+  InitialCondition ic;
+  const auto type = p.get<std::string>("type");
+  const std::string base = "Initial Condition/";
+  ic.gamma = eos.gamma;
+  if (type == "uniform") {
+    ic.kind = InitialKind::uniform;
+    ic.state[0] = read_state(p.sublist("Uniform"), base + "Uniform", "", eos);
+  } else if (type == "shock_tube") {
+    ic.kind = InitialKind::shock_tube;
+    const auto& t = p.sublist("Shock Tube");
+    const auto dir = t.get<std::string>("direction");
+    ic.direction = dir == "x" ? 0 : dir == "y" ? 1 : 2;
+    if (ic.direction >= dim)
+      throw InputError(base + "Shock Tube/direction: \"" + dir + "\" is not a direction of a " + std::to_string(dim) + "D mesh");
+    ic.split[ic.direction] = t.get<double>("position");
+    ic.state[0] = read_state(t, base + "Shock Tube", "low_", eos, ic.direction);
+    ic.state[1] = read_state(t, base + "Shock Tube", "high_", eos, ic.direction);
+  } else if (type == "quadrants") {
+    if (dim < 2) throw InputError(base + "type: \"quadrants\" needs Mesh/dimensions >= 2");
+    ic.kind = InitialKind::quadrants;
+    const auto& q = p.sublist("Quadrants");
+    ic.split[0] = q.get<double>("x_split");
+    ic.split[1] = q.get<double>("y_split");
+    for (int n = 0; n < 4; ++n) ic.state[n] = read_state(q, base + "Quadrants", std::string(quadrant_names[n]) + "_", eos);
+  } else {
+    if (dim != 2) throw InputError(base + "type: \"isentropic_vortex\" needs Mesh/dimensions = 2");
+    if (eos.kind != EosKind::ideal_gas) throw InputError(base + "type: \"isentropic_vortex\" needs Material/eos = ideal_gas");
+    ic.kind = InitialKind::isentropic_vortex;
+    const auto& v = p.sublist("Isentropic Vortex");
+    ic.vortex_strength = v.get<double>("strength");
+    ic.vortex_center[0] = v.get<double>("x_center");
+    ic.vortex_center[1] = v.get<double>("y_center");
+    ic.state[0].u[0] = v.get<double>("velocity_x");
+    ic.state[0].u[1] = v.get<double>("velocity_y");
+  }
+  return ic;
+}
+
+}  // namespace pbxshock

@@ -1,0 +1,189 @@
+// The time loop. dt is clamped to land exactly on field-dump times and on end_time, and the
+// clock is set to those times rather than accumulated, so a restart retraces the same steps.
+#include "run/simulation.hpp"
+
+#include <mpi.h>
+#include <Teuchos_XMLParameterListHelpers.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <limits>
+#include <ostream>
+
+#include "core/error.hpp"
+#include "ic/set_initial_state.hpp"
+#include "io/hdf5_patch_file.hpp"
+#include "io/xdmf.hpp"
+#include "output/derived_fields.hpp"
+#include "reduce/totals.hpp"
+
+namespace pbxshock {
+
+namespace {
+double wall_clock() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+int mpi_rank() { int r; MPI_Comm_rank(MPI_COMM_WORLD, &r); return r; }
+int mpi_size() { int n; MPI_Comm_size(MPI_COMM_WORLD, &n); return n; }
+
+std::string numbered(const std::string& stem, long n, const std::string& ext) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%s_%06ld%s", stem.c_str(), n, ext.c_str());
+  return buf;
+}
+}  // namespace
+
+Simulation::Simulation(const RunConfig& config, const Teuchos::ParameterList& deck, std::ostream& log)
+    : config_(config), log_(log) {
+  mesh_ = std::make_unique<Mesh>(config.mesh, config.boundaries, mpi_rank(), mpi_size());
+  solver_ = std::make_unique<HydroSolver>(*mesh_, config.eos, config.scheme, config.time.cfl);
+  const auto& s = mesh_->shape();
+  output_fields_ = Pack5("output_fields", mesh_->num_local(), num_output_fields, s.total(2), s.total(1), s.total(0));
+
+  const bool restart = !config.output.restart_from.empty();
+  if (restart) {
+    clock_ = read_checkpoint(config.output.restart_from, *mesh_, solver_->conserved());
+  } else {
+    // Patch corners to the device for the initial-condition kernel.
+    RealView2 x0("patch_x0", mesh_->num_local(), 3);
+    auto h = Kokkos::create_mirror_view(x0);
+    for (int lp = 0; lp < mesh_->num_local(); ++lp)
+      for (int d = 0; d < 3; ++d) h(lp, d) = mesh_->geometry(lp).x0[d];
+    Kokkos::deep_copy(x0, h);
+    set_initial_state(config.initial, config.eos, s, x0, mesh_->dx(), solver_->conserved());
+  }
+
+  if (is_root()) {
+    std::filesystem::create_directories(config.output.directory);
+    Teuchos::writeParameterListToXmlFile(deck, path("deck_defaulted.xml"));
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  const long restart_step = restart ? clock_.step : -1;
+  history_ = std::make_unique<CsvSeries>(path("history.csv"), "step,time,dt,mass,momentum_x,momentum_y,momentum_z,energy",
+                                         restart_step, is_root());
+  probes_ = std::make_unique<LinePlotProbes>(config.output.probes, *mesh_, config.output.directory, restart_step);
+}
+
+Simulation::~Simulation() = default;
+
+Kokkos::View<Real*****, Layout, Kokkos::HostSpace> Simulation::host_output_fields() {
+  compute_output_fields(config_.eos, mesh_->shape(), solver_->conserved(), output_fields_);
+  return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), output_fields_);
+}
+
+void Simulation::write_fields() {
+  compute_output_fields(config_.eos, mesh_->shape(), solver_->conserved(), output_fields_);
+  std::vector<PackField> fields;
+  std::vector<std::string> names;
+  for (int f = 0; f < num_output_fields; ++f) {
+    if (f == 3 && mesh_->shape().dim < 3) continue;  // velocity_z is zero in 1D/2D runs
+    if (f == 2 && mesh_->shape().dim < 2) continue;
+    fields.push_back({output_field_names[f], output_fields_, f});
+    names.push_back(output_field_names[f]);
+  }
+  const std::string h5 = numbered("fields", clock_.field_index, ".h5");
+  write_patch_file(path(h5), *mesh_, fields, {{"time", clock_.time}, {"step", double(clock_.step)}});
+  if (is_root()) write_xdmf(path(numbered("fields", clock_.field_index, ".xmf")), h5, *mesh_, names, clock_.time);
+  ++clock_.field_index;
+  clock_.next_field_time = config_.output.field_interval > 0 ? clock_.time + config_.output.field_interval
+                                                             : std::numeric_limits<double>::infinity();
+}
+
+void Simulation::write_history_row(double dt) {
+  ConservedTotals local = conserved_totals(mesh_->shape(), solver_->conserved(), mesh_->cell_volume()), total{};
+  MPI_Reduce(local.data(), total.data(), int(total.size()), MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
+  if (!is_root()) return;
+  auto& out = history_->row();
+  out << clock_.step << "," << clock_.time << "," << dt;
+  for (double v : total) out << "," << v;
+  out << "\n";
+  history_->flush();
+}
+
+void Simulation::write_checkpoint_now(const std::string& name) {
+  write_checkpoint(path(name), *mesh_, solver_->conserved(), clock_);
+}
+
+void Simulation::progress_line(double dt, double wall_now) {
+  if (!is_root()) return;
+  const double wall = wall_now - progress_last_wall_;
+  const long steps = clock_.step - progress_last_step_;
+  const double rate = wall > 0 ? double(mesh_->global_cells()) * steps / wall : 0;
+  const double sim_rate = wall > 0 ? (clock_.time - progress_last_time_) / wall : 0;
+  const double eta = sim_rate > 0 ? (config_.time.end_time - clock_.time) / sim_rate : 0;
+  log_ << "step " << std::setw(7) << clock_.step << "  t " << std::scientific << std::setprecision(4) << clock_.time
+       << " s  dt " << dt << " s  " << std::setprecision(2) << rate << " cell-updates/s  ETA " << std::fixed
+       << std::setprecision(1) << eta << " s" << std::defaultfloat << std::endl;
+  progress_last_step_ = clock_.step;
+  progress_last_wall_ = wall_now;
+  progress_last_time_ = clock_.time;
+}
+
+RunSummary Simulation::run() {
+  const auto& tc = config_.time;
+  const auto& oc = config_.output;
+  const bool restart = !oc.restart_from.empty();
+  if (is_root())
+    log_ << "pbxshock: " << mesh_->global_cells() << " cells in " << mesh_->tree().size() << " patches of "
+         << mesh_->shape().n[0] << "x" << mesh_->shape().n[1] << "x" << mesh_->shape().n[2] << ", " << mpi_size()
+         << " rank(s), " << ExecSpace::name() << " with concurrency " << ExecSpace().concurrency()
+         << (restart ? ", restarted at step " + std::to_string(clock_.step) : std::string()) << std::endl;
+  if (!restart) {
+    write_fields();
+    write_history_row(0.0);
+    probes_->sample(0, 0.0, config_.eos, solver_->conserved());
+  }
+  const double start = wall_clock();
+  progress_last_wall_ = start;
+  progress_last_step_ = clock_.step;
+  progress_last_time_ = clock_.time;
+  const long first_step = clock_.step;
+  RunSummary summary;
+  summary.stop_reason = "reached end_time";
+  double dt = 0;
+  bool fields_current = false;
+  while (clock_.time < tc.end_time) {
+    if (clock_.step >= tc.max_steps) { summary.stop_reason = "reached max_steps"; break; }
+    if (tc.max_wall_seconds > 0) {
+      // Every rank must agree on stopping: rank 0's clock decides.
+      int stop = wall_clock() - start > tc.max_wall_seconds;
+      MPI_Bcast(&stop, 1, MPI_INT, 0, MPI_COMM_WORLD);
+      if (stop) { summary.stop_reason = "reached max_wall_seconds"; break; }
+    }
+    dt = solver_->stable_dt();
+    double target = tc.end_time;
+    if (clock_.next_field_time < target) target = clock_.next_field_time;
+    const bool lands = clock_.time + dt >= target;
+    if (lands) dt = target - clock_.time;
+    solver_->step(dt);
+    clock_.time = lands ? target : clock_.time + dt;
+    ++clock_.step;
+    fields_current = false;
+    if (clock_.time >= clock_.next_field_time && clock_.time < tc.end_time) { write_fields(); fields_current = true; }
+    if (clock_.step % oc.history_every == 0) write_history_row(dt);
+    probes_->sample(clock_.step, clock_.time, config_.eos, solver_->conserved());
+    if (oc.checkpoint_every > 0 && clock_.step % oc.checkpoint_every == 0)
+      write_checkpoint_now(numbered("checkpoint", clock_.step, ".h5"));
+    if (clock_.step % oc.progress_every == 0) progress_line(dt, wall_clock());
+  }
+  if (!fields_current) write_fields();
+  if (clock_.step % oc.history_every != 0) write_history_row(dt);
+  write_checkpoint_now(numbered("checkpoint", clock_.step, ".h5"));
+  summary.steps = clock_.step - first_step;
+  summary.wall_seconds = wall_clock() - start;
+  summary.cell_updates_per_second =
+      summary.wall_seconds > 0 ? double(mesh_->global_cells()) * summary.steps / summary.wall_seconds : 0;
+  if (is_root())
+    log_ << "pbxshock: " << summary.stop_reason << " at t = " << clock_.time << " s after " << clock_.step << " steps ("
+         << summary.steps << " in this run) in " << std::fixed << std::setprecision(2) << summary.wall_seconds << " s, "
+         << std::scientific << summary.cell_updates_per_second << " cell-updates/s" << std::defaultfloat
+         << "\npbxshock: outputs in " << oc.directory << "/ (fields_*.h5 + .xmf, history.csv, "
+         << (oc.probes.empty() ? "" : "probe_*.csv, ") << "checkpoint_" << std::setw(6) << std::setfill('0') << clock_.step
+         << std::setfill(' ') << ".h5, deck_defaulted.xml)" << std::endl;
+  return summary;
+}
+
+}  // namespace pbxshock

@@ -1,0 +1,57 @@
+// One run of a deck: mesh, solver, initial state or restart, then the time loop with its
+// outputs (fields, history, probes, checkpoints), progress lines and the final summary.
+#pragma once
+#include <iosfwd>
+#include <memory>
+
+#include <Teuchos_ParameterList.hpp>
+
+#include "io/checkpoint.hpp"
+#include "io/csv_series.hpp"
+#include "io/line_probes.hpp"
+#include "run/run_config.hpp"
+#include "solver/hydro_solver.hpp"
+
+namespace pbxshock {
+
+struct RunSummary {
+  long steps = 0;           // steps taken by this invocation
+  double wall_seconds = 0;
+  double cell_updates_per_second = 0;
+  std::string stop_reason;
+};
+
+class Simulation {
+ public:
+  // `deck` is the defaulted deck written beside the outputs; `log` receives progress (rank 0).
+  Simulation(const RunConfig& config, const Teuchos::ParameterList& deck, std::ostream& log);
+  ~Simulation();
+  RunSummary run();
+
+  const RunClock& clock() const { return clock_; }
+  HydroSolver& solver() { return *solver_; }
+  Mesh& mesh() { return *mesh_; }
+  // Output fields (patch, field, k, j, i) of this rank's patches, on the host.
+  Kokkos::View<Real*****, Layout, Kokkos::HostSpace> host_output_fields();
+
+ private:
+  void write_fields();
+  void write_history_row(double dt);
+  void write_checkpoint_now(const std::string& name);
+  void progress_line(double dt, double wall_now);
+  bool is_root() const { return mesh_->rank() == 0; }
+  std::string path(const std::string& file) const { return config_.output.directory + "/" + file; }
+
+  RunConfig config_;
+  std::ostream& log_;
+  std::unique_ptr<Mesh> mesh_;
+  std::unique_ptr<HydroSolver> solver_;
+  Pack5 output_fields_;
+  RunClock clock_;
+  std::unique_ptr<CsvSeries> history_;
+  std::unique_ptr<LinePlotProbes> probes_;
+  long progress_last_step_ = 0;
+  double progress_last_wall_ = 0, progress_last_time_ = 0;
+};
+
+}  // namespace pbxshock

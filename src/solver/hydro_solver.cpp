@@ -1,0 +1,84 @@
+// Orchestration of one TVD-RK3 step. Every stage: fill ghosts (MPI + ghost map), add the flux
+// divergence of each direction in use, combine with the step's initial state.
+#include "solver/hydro_solver.hpp"
+
+#include <mpi.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/variables.hpp"
+#include "mesh/halo_plan.hpp"
+#include "reduce/cfl.hpp"
+#include "update/rk3_stage.hpp"
+
+namespace pbxshock {
+
+HydroSolver::HydroSolver(Mesh& mesh, const EosParams& eos, const SchemeParams& scheme, double cfl)
+    : mesh_(mesh), eos_(eos), scheme_(scheme), cfl_(cfl) {
+  const int np = mesh.num_local();
+  const auto& s = mesh.shape();
+  state_ = allocate_state(np, 1, cons::count, s);
+  const auto noinit = [](const char* n) { return Kokkos::ViewAllocateWithoutInitializing(n); };
+  u0_ = Pack5(noinit("rk3_u0"), np, cons::count, s.total(2), s.total(1), s.total(0));
+  du_ = Pack5(noinit("rk3_du"), np, cons::count, s.total(2), s.total(1), s.total(0));
+  scratch_ = allocate_flux_scratch(np, cons::count, s);
+}
+
+void HydroSolver::fill_ghosts(const Pack5& u) { exchange_halos(mesh_.halo(), u); }
+
+double HydroSolver::stable_dt() {
+  double local = max_signal_rate(eos_, mesh_.shape(), conserved(), mesh_.dx()), rate = 0;
+  MPI_Allreduce(&local, &rate, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  if (rate >= bad_state_rate) report_bad_state();
+  if (!(rate > 0)) throw RunError("stable_dt: the state has no signal speed (zero sound speed everywhere)");
+  return cfl_ / rate;
+}
+
+void HydroSolver::compute_rate(const Pack5& u) {
+  const auto& s = mesh_.shape();
+  fill_ghosts(u);
+  add_flux_divergence<0>(eos_, scheme_, s, u, mesh_.dx(), scratch_, du_, false);
+  if (s.dim > 1) add_flux_divergence<1>(eos_, scheme_, s, u, mesh_.dx(), scratch_, du_, true);
+  if (s.dim > 2) add_flux_divergence<2>(eos_, scheme_, s, u, mesh_.dx(), scratch_, du_, true);
+}
+
+void HydroSolver::step(double dt) {
+  const Pack5 u = conserved();
+  Kokkos::deep_copy(u0_, u);
+  for (int stage = 0; stage < 3; ++stage) {
+    compute_rate(u);
+    rk3_combine(mesh_.shape(), rk3_stage_weights[stage], dt, u0_, du_, u);
+  }
+}
+
+void HydroSolver::report_bad_state() {
+  // Find this rank's first bad cell on the host and say where it is; every rank reports its own.
+  const Pack5 u = conserved();
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
+  const auto& s = mesh_.shape();
+  std::ostringstream msg;
+  for (int p = 0; p < mesh_.num_local() && msg.str().empty(); ++p)
+    for (int k = s.begin(2); k < s.end(2) && msg.str().empty(); ++k)
+      for (int j = s.begin(1); j < s.end(1) && msg.str().empty(); ++j)
+        for (int i = s.begin(0); i < s.end(0); ++i) {
+          Real q[cons::count];
+          for (int v = 0; v < cons::count; ++v) q[v] = h(p, v, k, j, i);
+          const double rho = q[cons::density];
+          const double ke = 0.5 * (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / rho;
+          const double pr = eos_pressure(eos_, rho, (q[cons::energy] - ke) / rho);
+          const double c2 = eos_sound_speed_sq(eos_, rho, pr);
+          if (rho > 0 && c2 > 0 && std::isfinite(pr) && std::isfinite(q[cons::energy])) continue;
+          const auto& g = mesh_.geometry(p);
+          msg << "non-physical state in patch " << mesh_.local_gids()[p] << " cell (" << i - s.ng[0] << ","
+              << j - s.ng[1] << "," << k - s.ng[2] << ") at x=(" << g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0] << ", "
+              << g.x0[1] + (j - s.ng[1] + 0.5) * g.dx[1] << ") m: density " << rho << " kg/m3, pressure " << pr
+              << " Pa, c^2 " << c2 << " m2/s2";
+          break;
+        }
+  if (msg.str().empty()) msg << "non-physical state on another rank";
+  throw RunError(msg.str());
+}
+
+}  // namespace pbxshock

@@ -1,0 +1,58 @@
+// Observed order of accuracy on the 2D isentropic vortex (Yee, Sandham & Djomehri, JCP 150
+// (1999)), periodic on [0,10]^2, advected with velocity (1,1). The exact solution at time t is
+// the initial vortex translated by (t, t); we evaluate it with our own closed form here.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "run_helpers.hpp"
+
+using testing_helpers::param;
+
+namespace {
+
+double exact_density(double x, double y, double t) {
+  // Yee et al. eq. (4.1)-(4.3), beta = 5, gamma = 1.4, ambient rho = p = T = 1; periodic images.
+  const double pi = 3.14159265358979323846, g = 1.4, b = 5.0, L = 10.0;
+  double dx = std::fmod(x - 5.0 - t, L), dy = std::fmod(y - 5.0 - t, L);
+  if (dx < -L / 2) dx += L;
+  if (dx > L / 2) dx -= L;
+  if (dy < -L / 2) dy += L;
+  if (dy > L / 2) dy -= L;
+  const double T = 1 - (g - 1) * b * b / (8 * g * pi * pi) * std::exp(1 - dx * dx - dy * dy);
+  return std::pow(T, 1 / (g - 1));
+}
+
+double vortex_l1(int cells, double end_time) {
+  std::ostringstream d;
+  const std::string n = std::to_string(cells);
+  d << "<ParameterList name=\"pbxshock\">"
+    << "<ParameterList name=\"Time\">" << param("end_time", "double", std::to_string(end_time)) << "</ParameterList>"
+    << "<ParameterList name=\"Mesh\">" << param("cells_x", "int", n) << param("cells_y", "int", n)
+    << param("patch_cells_x", "int", std::to_string(cells / 4)) << param("patch_cells_y", "int", std::to_string(cells / 4))
+    << param("x_max", "double", "10") << param("y_max", "double", "10") << "</ParameterList>"
+    << "<ParameterList name=\"Boundary\">" << param("x_low", "string", "periodic") << param("x_high", "string", "periodic")
+    << param("y_low", "string", "periodic") << param("y_high", "string", "periodic") << "</ParameterList>"
+    << "<ParameterList name=\"Initial Condition\">" << param("type", "string", "isentropic_vortex") << "</ParameterList>"
+    << "<ParameterList name=\"Output\">" << param("directory", "string", "vortex_" + n)
+    << param("progress_every", "int", "100000") << "</ParameterList></ParameterList>";
+  std::ostringstream log;
+  auto sim = testing_helpers::run_deck(d.str(), log);
+  const auto s = testing_helpers::samples(*sim, 0);
+  const double area = 100.0 / (double(cells) * cells);
+  double l1 = 0;
+  for (size_t k = 0; k < s.x.size(); ++k) l1 += std::fabs(s.value[k] - exact_density(s.x[k], s.y[k], end_time)) * area;
+  return l1 / 100.0;
+}
+
+}  // namespace
+
+TEST(IsentropicVortex, ThirdOrderDensityConvergence) {
+  const double t = 2.0;
+  const double e1 = vortex_l1(32, t), e2 = vortex_l1(64, t), e3 = vortex_l1(128, t);
+  const double r1 = std::log2(e1 / e2), r2 = std::log2(e2 / e3);
+  std::cout << "vortex L1(rho): 32: " << e1 << "  64: " << e2 << "  128: " << e3 << "  orders " << r1 << ", " << r2 << std::endl;
+  EXPECT_GE(r2, 2.7);
+  EXPECT_GE(r1, 2.0);  // the coarsest grid (3 cells per core radius) is not yet asymptotic
+}
