@@ -13,3 +13,41 @@ gtest_discover_tests(pbxshock_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES ENVIRONMENT "${PBX_TEST_ENV}"
   DISCOVERY_TIMEOUT 60)
+
+# --- Whole-run cross-checks through the executables (ctest fixtures) ---------------------
+add_executable(pbx_compare_patch_files compare_patch_files.cpp)
+target_link_libraries(pbx_compare_patch_files PRIVATE HDF5::HDF5 MPI::MPI_C)
+find_program(PBX_MPIEXEC NAMES mpirun mpiexec REQUIRED)
+set(PBX_MPI_FLAGS --allow-run-as-root --oversubscribe -np 2)
+set(PBX_CHECKPOINT checkpoint_000060.h5)
+foreach(variant reference serial_space mpi2)
+  set(OUTDIR ${CMAKE_CURRENT_BINARY_DIR}/cross_${variant})
+  configure_file(decks/compare_2d.xml.in ${CMAKE_CURRENT_BINARY_DIR}/cross_${variant}.xml @ONLY)
+endforeach()
+# Reference: the default flavour's executable on 1 rank (2 OpenMP threads in the OpenMP flavour).
+add_test(NAME cross.run_reference COMMAND pbxshock ${CMAKE_CURRENT_BINARY_DIR}/cross_reference.xml)
+set_tests_properties(cross.run_reference PROPERTIES FIXTURES_SETUP cross_reference ENVIRONMENT "${PBX_TEST_ENV}")
+add_test(NAME cross.run_mpi2 COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_BINARY_DIR}/cross_mpi2.xml)
+set_tests_properties(cross.run_mpi2 PROPERTIES FIXTURES_SETUP cross_mpi2 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
+# Two ranks hold different patches but compute every cell from the same ghost values: bit for bit.
+add_test(NAME cross.mpi2_equals_one_rank COMMAND pbx_compare_patch_files
+         ${CMAKE_CURRENT_BINARY_DIR}/cross_reference/${PBX_CHECKPOINT} ${CMAKE_CURRENT_BINARY_DIR}/cross_mpi2/${PBX_CHECKPOINT} 0)
+set_tests_properties(cross.mpi2_equals_one_rank PROPERTIES FIXTURES_REQUIRED "cross_reference;cross_mpi2")
+if(TARGET pbxshock_serial_space)
+  add_test(NAME cross.run_serial_space COMMAND pbxshock_serial_space ${CMAKE_CURRENT_BINARY_DIR}/cross_serial_space.xml)
+  set_tests_properties(cross.run_serial_space PROPERTIES FIXTURES_SETUP cross_serial_space)
+  # The kernels are pointwise and the only reductions are a max and a min: OpenMP must match
+  # Serial bit for bit, a stronger check than "to round-off".
+  add_test(NAME cross.openmp2_equals_serial COMMAND pbx_compare_patch_files
+           ${CMAKE_CURRENT_BINARY_DIR}/cross_reference/${PBX_CHECKPOINT} ${CMAKE_CURRENT_BINARY_DIR}/cross_serial_space/${PBX_CHECKPOINT} 0)
+  set_tests_properties(cross.openmp2_equals_serial PROPERTIES FIXTURES_REQUIRED "cross_reference;cross_serial_space")
+endif()
+# A bad deck on 2 ranks: exit code 2, the message once, no hang.
+string(REPLACE ";" " " PBX_MPI_FLAGS_TEXT "${PBX_MPI_FLAGS}")
+add_test(NAME mpi2.bad_deck_exits_2 COMMAND bash -c
+  "out=$(${PBX_MPIEXEC} ${PBX_MPI_FLAGS_TEXT} $<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_SOURCE_DIR}/decks/bad_cfl.xml 2>&1); code=$?; echo \"$out\"; [ $code -eq 2 ] && [ $(echo \"$out\" | grep -c 'Time/cfl: 2 is out of range') -eq 1 ]")
+set_tests_properties(mpi2.bad_deck_exits_2 PROPERTIES TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1")
+# The physics tests again on 2 ranks: patches split across ranks, halos over MPI.
+add_test(NAME mpi2.physics_tests COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock_tests>
+         --gtest_filter=Conservation.*:Restart.*:IsentropicVortex.*:ShockTube.*)
+set_tests_properties(mpi2.physics_tests PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")

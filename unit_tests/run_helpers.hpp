@@ -1,6 +1,8 @@
 // Helpers for tests that run whole problems in-process: build a deck from text, run it, and
 // pull the output fields of a 1D or 2D run back as plain arrays.
 #pragma once
+#include <mpi.h>
+
 #include <sstream>
 #include <string>
 #include <vector>
@@ -42,6 +44,13 @@ inline std::unique_ptr<pbxshock::Simulation> run_deck(const std::string& xml, st
   auto sim = std::make_unique<pbxshock::Simulation>(config, defaulted, log);
   sim->run();
   return sim;
+}
+
+// Sum over all ranks (tests that integrate errors over this rank's cells).
+inline double global_sum(double v) {
+  double s = 0;
+  MPI_Allreduce(&v, &s, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return s;
 }
 
 inline std::string param(const std::string& name, const std::string& type, const std::string& value) {

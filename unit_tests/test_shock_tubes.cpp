@@ -47,7 +47,7 @@ double density_l1(const TubeCase& c, int cells) {
   double l1 = 0;
   for (size_t n = 0; n < s.x.size(); ++n)
     l1 += std::fabs(s.value[n] - exact.sample((s.x[n] - 0.5 * c.length) / c.end_time).rho) * (c.length / cells);
-  return l1 / c.length;
+  return testing_helpers::global_sum(l1) / c.length;
 }
 
 const TubeCase sod{"ideal_gas", 1.4, 0.0, 1.0, 0.2, {1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}};

@@ -43,7 +43,7 @@ double vortex_l1(int cells, double end_time) {
   const double area = 100.0 / (double(cells) * cells);
   double l1 = 0;
   for (size_t k = 0; k < s.x.size(); ++k) l1 += std::fabs(s.value[k] - exact_density(s.x[k], s.y[k], end_time)) * area;
-  return l1 / 100.0;
+  return testing_helpers::global_sum(l1) / 100.0;
 }
 
 }  // namespace

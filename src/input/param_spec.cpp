@@ -16,14 +16,12 @@ const char* type_name(ParamType t) {
   return "?";
 }
 
-namespace {
 std::string number_text(double v) {
   std::ostringstream s;
   s.precision(12);
   s << v;
   return s.str();
 }
-}  // namespace
 
 std::string ParamSpec::default_text() const {
   switch (type) {

@@ -11,6 +11,8 @@ namespace pbxshock {
 
 enum class ParamType { integer, real, string, boolean };
 const char* type_name(ParamType t);
+// A number as a user would write it (12 significant digits, no trailing zeros).
+std::string number_text(double v);
 
 struct ParamSpec {
   std::string name;

@@ -79,10 +79,7 @@ void set_validated(const ParamSpec& p, const std::string& here, const Teuchos::P
       if (a.type() == typeid(double)) v = Teuchos::any_cast<double>(a);
       else if (a.type() == typeid(int)) v = Teuchos::any_cast<int>(a);  // "1" is a fine double
       else throw InputError(wrong);
-      std::ostringstream shown;
-      shown.precision(12);
-      shown << v;
-      check_range(p, here, v, shown.str());
+      check_range(p, here, v, number_text(v));
       out.set(p.name, v, p.doc);
       break;
     }

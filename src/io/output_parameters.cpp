@@ -60,8 +60,8 @@ OutputConfig read_output(const Teuchos::ParameterList& p, const Teuchos::Paramet
       if (d >= mesh.dim) { s.start[d] = s.end[d] = 0.5 * (mesh.lo[d] + mesh.hi[d]); continue; }
       for (double v : {s.start[d], s.end[d]})
         if (v < mesh.lo[d] || v > mesh.hi[d])
-          throw InputError("Probes/" + name + ": the line leaves the domain along " + axes[d] + " (" + std::to_string(v) +
-                           " m is outside [" + std::to_string(mesh.lo[d]) + ", " + std::to_string(mesh.hi[d]) + "])");
+          throw InputError("Probes/" + name + ": the line leaves the domain along " + axes[d] + " (" + number_text(v) +
+                           " m is outside [" + number_text(mesh.lo[d]) + ", " + number_text(mesh.hi[d]) + "])");
     }
     s.points = q.get<int>("points");
     s.every = q.get<int>("every");

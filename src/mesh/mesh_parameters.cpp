@@ -36,8 +36,8 @@ MeshSpec read_mesh(const Teuchos::ParameterList& p) {
     m.cells[d] = p.get<int>("cells_" + a);
     m.patch_cells[d] = p.get<int>("patch_cells_" + a);
     if (!(m.hi[d] > m.lo[d]))
-      throw InputError("Mesh/" + a + "_max: must exceed Mesh/" + a + "_min (given " + std::to_string(m.hi[d]) +
-                       " <= " + std::to_string(m.lo[d]) + ")");
+      throw InputError("Mesh/" + a + "_max: must exceed Mesh/" + a + "_min (given " + number_text(m.hi[d]) +
+                       " <= " + number_text(m.lo[d]) + ")");
     if (m.cells[d] % m.patch_cells[d] != 0)
       throw InputError("Mesh/patch_cells_" + a + ": " + std::to_string(m.patch_cells[d]) + " does not divide Mesh/cells_" +
                        a + " = " + std::to_string(m.cells[d]));

@@ -31,7 +31,7 @@ FlowState read_state(const Teuchos::ParameterList& p, const std::string& path, c
     s.u[2] = p.get<double>(prefix + "velocity_z");
   }
   if (!(s.p + eos.p_inf > 0))
-    throw InputError(path + "/" + prefix + "pressure: " + std::to_string(s.p) +
+    throw InputError(path + "/" + prefix + "pressure: " + number_text(s.p) +
                      " Pa is not admissible; the EOS needs pressure + p_inf > 0");
   return s;
 }

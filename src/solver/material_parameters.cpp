@@ -22,7 +22,7 @@ EosParams read_material(const Teuchos::ParameterList& p) {
   e.p_inf = p.get<double>("p_inf");
   e.cv = p.get<double>("cv");
   if (e.kind == EosKind::ideal_gas && e.p_inf != 0)
-    throw InputError("Material/p_inf: " + std::to_string(e.p_inf) + " given, but an ideal_gas has p_inf = 0 (use eos stiffened_gas)");
+    throw InputError("Material/p_inf: " + number_text(e.p_inf) + " given, but an ideal_gas has p_inf = 0 (use eos stiffened_gas)");
   return e;
 }
 
