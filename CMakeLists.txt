@@ -15,6 +15,21 @@ set(CMAKE_CXX_FLAGS_DEBUG "-O0 -g -DPBX_DEBUG")
 set(PBX_BACKEND "OpenMP" CACHE STRING "Kokkos execution space flavour: OpenMP or Serial")
 set_property(CACHE PBX_BACKEND PROPERTY STRINGS OpenMP Serial)
 set(PBX_TRILINOS_PREFIX "/opt/pbxshock-deps/trilinos-openmp" CACHE PATH "Prefix of the OpenMP Trilinos build")
+# AVX2 (every x86-64 server CPU since 2015; AMD EPYC since Zen 1) is worth ~15 % on the RK3
+# step (perf/RESULTS.md). Used only when the build machine has it; override with
+# -DPBX_ARCH_FLAGS= (empty) for a portable binary. -ffp-contract=off keeps results bit for bit
+# independent of the rank count: with FMA contraction, vectorised loop bodies and their scalar
+# remainders round differently, and where a remainder falls depends on patches per rank.
+if(NOT DEFINED PBX_ARCH_FLAGS)
+  set(_arch "")
+  if(EXISTS /proc/cpuinfo)
+    file(READ /proc/cpuinfo _cpuinfo)
+    if(_cpuinfo MATCHES " avx2" AND _cpuinfo MATCHES " fma" AND _cpuinfo MATCHES " bmi2")
+      set(_arch "-march=x86-64-v3 -ffp-contract=off")
+    endif()
+  endif()
+  set(PBX_ARCH_FLAGS "${_arch}" CACHE STRING "Target-architecture flags for pbxshock's own code")
+endif()
 option(PBX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PBX_BUILD_PERF "Build the Google Benchmark suite" ON)
 
@@ -46,7 +61,7 @@ file(READ "${PBX_KOKKOS_CONFIG}" _kokkos_config)
 if(PBX_BACKEND STREQUAL "OpenMP" AND NOT _kokkos_config MATCHES "#define KOKKOS_ENABLE_OPENMP")
   message(FATAL_ERROR "${PBX_KOKKOS_CONFIG} has no OpenMP backend: run scripts/setup_deps.sh")
 endif()
-message(STATUS "pbxshock: ${PBX_BACKEND} flavour, Kokkos config ${PBX_KOKKOS_CONFIG}")
+message(STATUS "pbxshock: ${PBX_BACKEND} flavour, Kokkos config ${PBX_KOKKOS_CONFIG}, arch flags '${PBX_ARCH_FLAGS}'")
 
 # The library is built from one source list; pbx_add_library makes a copy per execution space.
 file(GLOB PBX_KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/kernels/*/*.cpp)
@@ -57,6 +72,10 @@ function(pbx_add_library name)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/kernels ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${name} PUBLIC pbx_trilinos MPI::MPI_CXX HDF5::HDF5)
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  if(PBX_ARCH_FLAGS)
+    separate_arguments(_flags UNIX_COMMAND "${PBX_ARCH_FLAGS}")
+    target_compile_options(${name} PUBLIC ${_flags})
+  endif()
 endfunction()
 
 pbx_add_library(pbxshock_lib)

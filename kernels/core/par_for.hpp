@@ -1,6 +1,5 @@
-// The one launch wrapper every kernel goes through. A 4D index space (patch, k, j, i) is
-// flattened into a RangePolicy and decoded in the lambda: it keeps one code path for 2D and 3D
-// and lets Kokkos split the work evenly over all patches (AthenaK's par_for idea).
+// The one launch wrapper every kernel goes through (AthenaK's par_for idea): a 4D index space
+// (patch, k, j, i) launched as one tiled MDRangePolicy, one code path for 1D, 2D and 3D.
 #pragma once
 #include <string>
 #include "core/types.hpp"
@@ -17,22 +16,21 @@ struct IndexBox {
   }
 };
 
+// Tiles of one full row of i by up to 4 rows of j: measured fastest on OpenMP (perf/RESULTS.md,
+// "launch pattern"), ~4x faster than a flattened RangePolicy whose index decode costs three
+// 64-bit divisions per cell. On a GPU the same tile is a 4 x ni thread block.
+inline Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<4>> box_policy(const IndexBox& b) {
+  const long tj = (b.j1 - b.j0) < 4 ? (b.j1 - b.j0) : 4;
+  return Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<4>>({0, b.k0, b.j0, b.i0}, {b.np, b.k1, b.j1, b.i1},
+                                                           {1, 1, tj, b.i1 - b.i0});
+}
+
+inline bool box_is_empty(const IndexBox& b) { return b.i1 <= b.i0 || b.j1 <= b.j0 || b.k1 <= b.k0 || b.np <= 0; }
+
 template <class Functor>
 inline void par_for(const std::string& name, const IndexBox& box, const Functor& f) {
-  const int ni = box.i1 - box.i0, nj = box.j1 - box.j0, nk = box.k1 - box.k0;
-  if (ni <= 0 || nj <= 0 || nk <= 0 || box.np <= 0) return;
-  const long nji = long(nj) * ni, nkji = long(nk) * nji;
-  const int i0 = box.i0, j0 = box.j0, k0 = box.k0;
-  Kokkos::parallel_for(
-      name, Kokkos::RangePolicy<ExecSpace>(0, box.size()), KOKKOS_LAMBDA(const long idx) {
-        const int p = int(idx / nkji);
-        long r = idx - p * nkji;
-        const int k = int(r / nji) + k0;
-        r -= (k - k0) * nji;
-        const int j = int(r / ni) + j0;
-        const int i = int(r - (j - j0) * ni) + i0;
-        f(p, k, j, i);
-      });
+  if (box_is_empty(box)) return;
+  Kokkos::parallel_for(name, box_policy(box), f);
 }
 
 // Flat 1D loop, for lists (ghost maps, probes).
@@ -42,28 +40,12 @@ inline void par_for_1d(const std::string& name, long n, const Functor& f) {
   Kokkos::parallel_for(name, Kokkos::RangePolicy<ExecSpace>(0, n), f);
 }
 
-// Reduction over the same flattened 4D space. `Reducer` is a Kokkos reducer type (Min, Max,
+// Reduction over the same 4D space. `Reducer` is a Kokkos reducer type (Min, Max,
 // Sum) or a custom reducer; the functor takes (p, k, j, i, value&).
 template <class Functor, class Reducer>
-inline void par_reduce(const std::string& name, const IndexBox& box, const Functor& f,
-                       const Reducer& reducer) {
-  const int ni = box.i1 - box.i0, nj = box.j1 - box.j0, nk = box.k1 - box.k0;
-  const long nji = long(nj) * ni, nkji = long(nk) * nji;
-  const int i0 = box.i0, j0 = box.j0, k0 = box.k0;
-  using value_type = typename Reducer::value_type;
-  Kokkos::parallel_reduce(
-      name, Kokkos::RangePolicy<ExecSpace>(0, box.size()),
-      KOKKOS_LAMBDA(const long idx, value_type& v) {
-        const int p = int(idx / nkji);
-        long r = idx - p * nkji;
-        const int k = int(r / nji) + k0;
-        r -= (k - k0) * nji;
-        const int j = int(r / ni) + j0;
-        const int i = int(r - (j - j0) * ni) + i0;
-        f(p, k, j, i, v);
-      },
-      reducer);
+inline void par_reduce(const std::string& name, const IndexBox& box, const Functor& f, const Reducer& reducer) {
+  if (box_is_empty(box)) return;
+  Kokkos::parallel_reduce(name, box_policy(box), f, reducer);
 }
-
 
 }  // namespace pbxshock

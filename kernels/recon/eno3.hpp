@@ -17,23 +17,19 @@ namespace pbxshock {
 
 KOKKOS_INLINE_FUNCTION Real eno3_right_face(Real vm2, Real vm1, Real v0, Real vp1, Real vp2, Real bias = 1.0) {
   // Grow the stencil one cell at a time toward the side with the smaller divided difference.
-  const Real d1_left = vm1 - v0, d1_right = vp1 - v0;
-  const bool go_left = math::fabs(d1_left) < math::fabs(d1_right);
-  // Second differences of the two candidate 3-cell extensions of the 2-cell stencil.
-  int stencil;  // 0: {-2,-1,0}, 1: {-1,0,1}, 2: {0,1,2}
-  if (go_left) {
-    const Real dd_left = vm2 - 2.0 * vm1 + v0;
-    const Real dd_right = vm1 - 2.0 * v0 + vp1;
-    stencil = (bias * math::fabs(dd_left) < math::fabs(dd_right)) ? 0 : 1;
-  } else {
-    const Real dd_left = vm1 - 2.0 * v0 + vp1;
-    const Real dd_right = v0 - 2.0 * vp1 + vp2;
-    stencil = (math::fabs(dd_left) > bias * math::fabs(dd_right)) ? 2 : 1;
-  }
+  // Written without branches (all three candidates are computed, then selected): in smooth
+  // flow the choice is data-dependent and branches mispredict (perf/RESULTS.md).
+  const bool go_left = math::fabs(vm1 - v0) < math::fabs(vp1 - v0);
+  // Second differences of the two 3-cell extensions of the chosen 2-cell stencil: "outer" is
+  // the one away from the centred stencil {-1,0,1}, "centred" is {-1,0,1} itself.
+  const Real dd_centred = math::fabs(vm1 - 2.0 * v0 + vp1);
+  const Real dd_outer = math::fabs(go_left ? vm2 - 2.0 * vm1 + v0 : v0 - 2.0 * vp1 + vp2);
+  const bool outer = bias * dd_outer < dd_centred;
   // Lagrange coefficients for the face value from cell averages (Shu's lecture notes, Table 2.1).
-  if (stencil == 0) return (2.0 * vm2 - 7.0 * vm1 + 11.0 * v0) * (1.0 / 6.0);
-  if (stencil == 1) return (-vm1 + 5.0 * v0 + 2.0 * vp1) * (1.0 / 6.0);
-  return (2.0 * v0 + 5.0 * vp1 - vp2) * (1.0 / 6.0);
+  const Real left = (2.0 * vm2 - 7.0 * vm1 + 11.0 * v0) * (1.0 / 6.0);   // {-2,-1,0}
+  const Real centred = (-vm1 + 5.0 * v0 + 2.0 * vp1) * (1.0 / 6.0);     // {-1,0,1}
+  const Real right = (2.0 * v0 + 5.0 * vp1 - vp2) * (1.0 / 6.0);        // {0,1,2}
+  return outer ? (go_left ? left : right) : centred;
 }
 
 }  // namespace pbxshock

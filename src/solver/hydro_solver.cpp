@@ -22,8 +22,8 @@ HydroSolver::HydroSolver(Mesh& mesh, const EosParams& eos, const SchemeParams& s
   state_ = allocate_state(np, 1, cons::count, s);
   const auto noinit = [](const char* n) { return Kokkos::ViewAllocateWithoutInitializing(n); };
   u0_ = Pack5(noinit("rk3_u0"), np, cons::count, s.total(2), s.total(1), s.total(0));
-  du_ = Pack5(noinit("rk3_du"), np, cons::count, s.total(2), s.total(1), s.total(0));
-  scratch_ = allocate_flux_scratch(np, cons::count, s);
+  du_ = Pack5("rk3_du",  // zeroed: rk3_combine streams over its ghosts too
+               np, cons::count, s.total(2), s.total(1), s.total(0));
 }
 
 void HydroSolver::fill_ghosts(const Pack5& u) { exchange_halos(mesh_.halo(), u); }
@@ -39,9 +39,9 @@ double HydroSolver::stable_dt() {
 void HydroSolver::compute_rate(const Pack5& u) {
   const auto& s = mesh_.shape();
   fill_ghosts(u);
-  add_flux_divergence<0>(eos_, scheme_, s, u, mesh_.dx(), scratch_, du_, false);
-  if (s.dim > 1) add_flux_divergence<1>(eos_, scheme_, s, u, mesh_.dx(), scratch_, du_, true);
-  if (s.dim > 2) add_flux_divergence<2>(eos_, scheme_, s, u, mesh_.dx(), scratch_, du_, true);
+  add_flux_divergence<0>(eos_, scheme_, s, u, mesh_.dx(), du_, false);
+  if (s.dim > 1) add_flux_divergence<1>(eos_, scheme_, s, u, mesh_.dx(), du_, true);
+  if (s.dim > 2) add_flux_divergence<2>(eos_, scheme_, s, u, mesh_.dx(), du_, true);
 }
 
 void HydroSolver::step(double dt) {

@@ -33,7 +33,6 @@ class HydroSolver {
   double cfl_;
   StatePacks state_;
   Pack5 u0_, du_;
-  FluxScratch scratch_;
 };
 
 }  // namespace pbxshock

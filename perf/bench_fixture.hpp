@@ -1,0 +1,47 @@
+// A 2D ideal-gas problem (Riemann configuration 3, as in inputs/perf/) set up in memory for the
+// benchmarks: N x N cells in patches of P x P, state initialised and ghosts filled.
+#pragma once
+#include <memory>
+
+#include "ic/set_initial_state.hpp"
+#include "mesh/halo_plan.hpp"
+#include "solver/hydro_solver.hpp"
+
+namespace bench {
+
+struct Problem {
+  std::unique_ptr<pbxshock::Mesh> mesh;
+  std::unique_ptr<pbxshock::HydroSolver> solver;
+  pbxshock::EosParams eos{pbxshock::EosKind::ideal_gas, 1.4, 0.0, 2.5};
+  long cells() const { return mesh->global_cells(); }
+};
+
+inline Problem make_problem(int n, int patch) {
+  using namespace pbxshock;
+  Problem pr;
+  MeshSpec m;
+  m.dim = 2;
+  m.cells = {n, n, 1};
+  m.patch_cells = {patch, patch, 1};
+  BoundaryConditions bc;
+  pr.mesh = std::make_unique<Mesh>(m, bc, 0, 1);
+  pr.solver = std::make_unique<HydroSolver>(*pr.mesh, pr.eos, SchemeParams{2.0}, 0.5);
+  InitialCondition ic;
+  ic.kind = InitialKind::quadrants;
+  ic.split[0] = ic.split[1] = 0.5;
+  ic.state[0] = {1.5, {0, 0, 0}, 1.5};
+  ic.state[1] = {0.5323, {1.206, 0, 0}, 0.3};
+  ic.state[2] = {0.138, {1.206, 1.206, 0}, 0.029};
+  ic.state[3] = {0.5323, {0, 1.206, 0}, 0.3};
+  RealView2 x0("x0", pr.mesh->num_local(), 3);
+  auto h = Kokkos::create_mirror_view(x0);
+  for (int lp = 0; lp < pr.mesh->num_local(); ++lp)
+    for (int d = 0; d < 3; ++d) h(lp, d) = pr.mesh->geometry(lp).x0[d];
+  Kokkos::deep_copy(x0, h);
+  set_initial_state(ic, pr.eos, pr.mesh->shape(), x0, pr.mesh->dx(), pr.solver->conserved());
+  pr.solver->fill_ghosts(pr.solver->conserved());
+  Kokkos::fence();
+  return pr;
+}
+
+}  // namespace bench

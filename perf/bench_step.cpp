@@ -1,0 +1,26 @@
+// The full TVD-RK3 step (3 ghost fills, 3 x 2 directional flux divergences, 3 stage
+// combinations) on a 512 x 512 ideal-gas problem. Counter cell_steps_per_s = cells x steps /
+// wall time, fenced, warm-up excluded (Google Benchmark runs warm-up iterations separately).
+#include <benchmark/benchmark.h>
+
+#include "bench_fixture.hpp"
+
+static void BM_Rk3Step(benchmark::State& state) {
+  auto pr = bench::make_problem(int(state.range(0)), int(state.range(1)));
+  const double dt = pr.solver->stable_dt();
+  pr.solver->step(dt);  // warm-up: first touch of every pack
+  Kokkos::fence();
+  for (auto _ : state) {
+    pr.solver->step(dt);
+    Kokkos::fence();
+  }
+  state.counters["cell_steps_per_s"] = benchmark::Counter(double(pr.cells()) * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Rk3Step)->Args({512, 32})->Args({512, 16})->Args({512, 64})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+static void BM_StableDt(benchmark::State& state) {
+  auto pr = bench::make_problem(512, 32);
+  for (auto _ : state) benchmark::DoNotOptimize(pr.solver->stable_dt());
+  state.counters["cells_per_s"] = benchmark::Counter(double(pr.cells()) * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_StableDt)->Unit(benchmark::kMillisecond)->UseRealTime();
