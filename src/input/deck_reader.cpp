@@ -93,25 +93,27 @@ Teuchos::ParameterList convert_root(const Teuchos::XMLObject& root) {
 
 }  // namespace
 
-Teuchos::ParameterList read_deck_file(const std::string& path) {
-  if (!std::ifstream(path).good()) throw InputError(path + ": cannot open the deck file");
+namespace {
+// Parses with Teuchos' XML reader, turning its exceptions into one InputError line.
+template <class Source>
+Teuchos::ParameterList parse(const Source& source, const std::string& name) {
   Teuchos::XMLObject root;
   try {
-    root = Teuchos::FileInputSource(path).getObject();
+    root = source.getObject();
   } catch (const std::exception& e) {
-    throw InputError(path + ": not a valid XML deck: " + last_line(e.what()));
+    throw InputError(name + ": not a valid XML deck: " + last_line(e.what()));
   }
   return convert_root(root);
 }
+}  // namespace
+
+Teuchos::ParameterList read_deck_file(const std::string& path) {
+  if (!std::ifstream(path).good()) throw InputError(path + ": cannot open the deck file");
+  return parse(Teuchos::FileInputSource(path), path);
+}
 
 Teuchos::ParameterList read_deck_string(const std::string& xml, const std::string& source_name) {
-  Teuchos::XMLObject root;
-  try {
-    root = Teuchos::StringInputSource(xml).getObject();
-  } catch (const std::exception& e) {
-    throw InputError(source_name + ": not a valid XML deck: " + last_line(e.what()));
-  }
-  return convert_root(root);
+  return parse(Teuchos::StringInputSource(xml), source_name);
 }
 
 }  // namespace pbxshock

@@ -50,13 +50,20 @@ std::string ParamSpec::allowed_text() const {
   return s;
 }
 
+namespace {
+ParamSpec declared(const std::string& name, ParamType type, const std::string& doc) {
+  ParamSpec p;
+  p.name = name;
+  p.type = type;
+  p.doc = doc;
+  return p;
+}
+}  // namespace
+
 ListSpec& ListSpec::real(const std::string& n, double def, const std::string& unit, const std::string& doc,
                          double min, double max, bool min_exclusive, bool max_exclusive) {
-  ParamSpec p;
-  p.name = n;
-  p.type = ParamType::real;
+  ParamSpec p = declared(n, ParamType::real, doc);
   p.unit = unit;
-  p.doc = doc;
   p.default_number = def;
   p.min = min;
   p.max = max;
@@ -67,10 +74,7 @@ ListSpec& ListSpec::real(const std::string& n, double def, const std::string& un
 }
 
 ListSpec& ListSpec::integer(const std::string& n, long def, const std::string& doc, long min, long max) {
-  ParamSpec p;
-  p.name = n;
-  p.type = ParamType::integer;
-  p.doc = doc;
+  ParamSpec p = declared(n, ParamType::integer, doc);
   p.default_number = double(def);
   p.min = double(min);
   p.max = double(max);
@@ -80,10 +84,7 @@ ListSpec& ListSpec::integer(const std::string& n, long def, const std::string& d
 
 ListSpec& ListSpec::choice(const std::string& n, const std::string& def, const std::vector<std::string>& ch,
                            const std::string& doc) {
-  ParamSpec p;
-  p.name = n;
-  p.type = ParamType::string;
-  p.doc = doc;
+  ParamSpec p = declared(n, ParamType::string, doc);
   p.default_string = def;
   p.choices = ch;
   params.push_back(p);
@@ -91,20 +92,14 @@ ListSpec& ListSpec::choice(const std::string& n, const std::string& def, const s
 }
 
 ListSpec& ListSpec::text(const std::string& n, const std::string& def, const std::string& doc) {
-  ParamSpec p;
-  p.name = n;
-  p.type = ParamType::string;
-  p.doc = doc;
+  ParamSpec p = declared(n, ParamType::string, doc);
   p.default_string = def;
   params.push_back(p);
   return *this;
 }
 
 ListSpec& ListSpec::flag(const std::string& n, bool def, const std::string& doc) {
-  ParamSpec p;
-  p.name = n;
-  p.type = ParamType::boolean;
-  p.doc = doc;
+  ParamSpec p = declared(n, ParamType::boolean, doc);
   p.default_bool = def;
   params.push_back(p);
   return *this;

@@ -1,0 +1,76 @@
+// Flux point tests: the Euler flux against hand values, consistency of the split ENO3 flux
+// (identical cells give back the physical flux, Lax-Wendroff consistency), and a uniform flow
+// across patch boundaries that must stay uniform to round-off.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "flux/euler_flux.hpp"
+#include "recon/eno3.hpp"
+#include "run_helpers.hpp"
+
+using namespace pbxshock;
+using testing_helpers::param;
+
+TEST(EulerFlux, HandValues) {
+  // rho = 2, u = (3, -1, 0.5), p = 5, gamma = 1.4: E = p/(gamma-1) + rho|u|^2/2 = 12.5 + 10.25.
+  const EosParams eos{EosKind::ideal_gas, 1.4, 0, 718};
+  const Real q[5] = {2.0, 6.0, -2.0, 1.0, 12.5 + 10.25};
+  const Primitive w = primitive_from_conserved(eos, q);
+  EXPECT_NEAR(w.p, 5.0, 1e-12);
+  Real f[5];
+  euler_flux<0>(w, q, f);
+  EXPECT_NEAR(f[0], 6.0, 1e-12);             // rho u
+  EXPECT_NEAR(f[1], 2 * 9 + 5.0, 1e-12);      // rho u^2 + p
+  EXPECT_NEAR(f[2], -6.0, 1e-12);            // rho u v
+  EXPECT_NEAR(f[4], (22.75 + 5) * 3, 1e-12);  // (E + p) u
+  euler_flux<1>(w, q, f);
+  EXPECT_NEAR(f[0], -2.0, 1e-12);
+  EXPECT_NEAR(f[2], 2 * 1 + 5.0, 1e-12);
+  euler_flux<2>(w, q, f);
+  EXPECT_NEAR(f[3], 2 * 0.25 + 5.0, 1e-12);
+  EXPECT_NEAR(signal_speed<0>(w), 3 + std::sqrt(1.4 * 5 / 2), 1e-12);
+}
+
+TEST(EulerFlux, SplitEno3IsConsistent) {
+  // Five identical cells: f+ + f- = (F + a q)/2 + (F - a q)/2 = F for any alpha and bias.
+  const EosParams eos{EosKind::stiffened_gas, 4.4, 6e8, 4186};
+  const Real q[5] = {1000.0, 500.0, 0.0, 0.0, 0.0};
+  Real qq[5] = {q[0], q[1], q[2], q[3], eos_internal_energy(eos, 1000.0, 1e8) * 1000.0 + 0.5 * 500.0 * 500.0 / 1000.0};
+  const Primitive w = primitive_from_conserved(eos, qq);
+  Real f[5];
+  euler_flux<0>(w, qq, f);
+  const Real alpha = signal_speed<0>(w);
+  for (Real bias : {1.0, 2.0})
+    for (int v = 0; v < 5; ++v) {
+      const Real plus = 0.5 * (f[v] + alpha * qq[v]), minus = 0.5 * (f[v] - alpha * qq[v]);
+      const Real face = eno3_right_face(plus, plus, plus, plus, plus, bias) + eno3_right_face(minus, minus, minus, minus, minus, bias);
+      EXPECT_NEAR(face, f[v], 1e-12 * (std::fabs(f[v]) + alpha * std::fabs(qq[v]))) << "var " << v;
+    }
+  (void)q;
+}
+
+TEST(EulerFlux, UniformFlowStaysUniformAcrossPatches) {
+  // Periodic 2D uniform flow with velocity (0.7, -0.4): every face flux is the same, so the
+  // state must not change anywhere, patch boundaries included.
+  std::ostringstream d;
+  d << "<ParameterList name=\"pbxshock\">"
+    << "<ParameterList name=\"Time\">" << param("end_time", "double", "0.2") << "</ParameterList>"
+    << "<ParameterList name=\"Mesh\">" << param("cells_x", "int", "24") << param("cells_y", "int", "16")
+    << param("patch_cells_x", "int", "8") << param("patch_cells_y", "int", "8") << "</ParameterList>"
+    << "<ParameterList name=\"Boundary\">" << param("x_low", "string", "periodic") << param("x_high", "string", "periodic")
+    << param("y_low", "string", "periodic") << param("y_high", "string", "periodic") << "</ParameterList>"
+    << "<ParameterList name=\"Initial Condition\"><ParameterList name=\"Uniform\">" << param("density", "double", "1.3")
+    << param("velocity_x", "double", "0.7") << param("velocity_y", "double", "-0.4") << param("pressure", "double", "2.0")
+    << "</ParameterList></ParameterList>"
+    << "<ParameterList name=\"Output\">" << param("directory", "string", "uniform_flow") << param("progress_every", "int", "100000")
+    << "</ParameterList></ParameterList>";
+  std::ostringstream log;
+  auto sim = testing_helpers::run_deck(d.str(), log);
+  ASSERT_GT(sim->clock().step, 5);
+  for (int field : {0, 1, 2, 4}) {
+    const double expect[5] = {1.3, 0.7, -0.4, 0, 2.0};
+    for (double v : testing_helpers::samples(*sim, field).value) EXPECT_NEAR(v, expect[field], 1e-13) << "field " << field;
+  }
+}
