@@ -51,3 +51,13 @@ set_tests_properties(mpi2.bad_deck_exits_2 PROPERTIES TIMEOUT 60 ENVIRONMENT "OM
 add_test(NAME mpi2.physics_tests COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock_tests>
          --gtest_filter=Conservation.*:Restart.*:IsentropicVortex.*:ShockTube.*:Boundaries.*:EulerFlux.Uniform*)
 set_tests_properties(mpi2.physics_tests PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
+# ParaView opens the XDMF sidecars (only where Debian's python3-paraview is installed; it is
+# not a build dependency).
+execute_process(COMMAND /usr/bin/python3 -c "import paraview.simple" RESULT_VARIABLE PBX_NO_PARAVIEW OUTPUT_QUIET ERROR_QUIET)
+if(PBX_NO_PARAVIEW EQUAL 0)
+  add_test(NAME cross.paraview_reads_xdmf COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_xdmf_paraview.py
+           ${CMAKE_CURRENT_BINARY_DIR}/cross_reference/fields_000001.xmf)
+  set_tests_properties(cross.paraview_reads_xdmf PROPERTIES FIXTURES_REQUIRED cross_reference TIMEOUT 300)
+else()
+  message(STATUS "pbxshock: python3-paraview not found; the ParaView XDMF test is not registered")
+endif()

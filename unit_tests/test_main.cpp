@@ -14,8 +14,13 @@ int main(int argc, char** argv) {
     auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
     delete listeners.Release(listeners.default_result_printer());
   }
+  // Listing tests (ctest's discovery) must print nothing but test names: Kokkos would add its
+  // OMP_PROC_BIND advice, which the discovery step would read as three more "tests".
+  const bool listing = GTEST_FLAG_GET(list_tests);
   int code;
-  {
+  if (listing) {
+    code = RUN_ALL_TESTS();
+  } else {
     Kokkos::ScopeGuard kokkos(argc, argv);
     code = RUN_ALL_TESTS();
   }
