@@ -1,8 +1,9 @@
 // The ENO3 / local Lax-Friedrichs flux divergence as one "pencil" kernel per direction: each
-// thread walks one line of cells along DIR with a six-cell window, so every cell's primitive
-// state and physical flux are computed once, and each face flux is used for both of its cells
-// straight from registers. This replaced a three-kernel version (cell fluxes, face fluxes,
-// divergence through scratch packs) that was 1.5x slower (perf/RESULTS.md).
+// thread walks LANES neighbouring lines of cells along DIR together, with a six-cell window,
+// so every cell's primitive state and physical flux are computed once and each face flux
+// serves both of its cells from registers. The lane loops are innermost so the compiler
+// vectorises them (in the y and z sweeps the lanes are neighbouring i, contiguous in memory).
+// Measured against the scalar pencil and a three-kernel version in perf/RESULTS.md.
 #include "flux/split_flux_divergence.hpp"
 
 #include "core/variables.hpp"
@@ -12,70 +13,120 @@
 namespace pbxshock {
 
 namespace {
-// The box of line starts: interior in the transverse directions, one entry along DIR.
-IndexBox pencil_starts(int np, const PatchShape& s, int dir) {
+
+// Lanes run along i for the y and z sweeps, along j for the x sweep.
+constexpr int lane_dir(int dir) { return dir == 0 ? 1 : 0; }
+
+// The box of line starts: interior in the transverse directions (one start per LANES lines
+// along the lane direction), one entry along DIR.
+IndexBox pencil_starts(int np, const PatchShape& s, int dir, int lanes) {
   IndexBox b = interior_box(np, s);
   if (dir == 0) b.i1 = b.i0 + 1;
   if (dir == 1) b.j1 = b.j0 + 1;
   if (dir == 2) b.k1 = b.k0 + 1;
+  const int ld = lane_dir(dir);
+  int& lo = ld == 0 ? b.i0 : b.j0;
+  int& hi = ld == 0 ? b.i1 : b.j1;
+  hi = lo + (hi - lo) / lanes;  // start index s stands for lines lo + (s - lo) * lanes ...
   return b;
 }
+
+template <int DIR, int LANES>
+void launch(const EosParams& eos, Real bias, const PatchShape& shape, const Pack5& u, const RealView2& dx,
+            const Pack5& du, bool accumulate) {
+  constexpr int nv = cons::count;
+  constexpr int width = 6;  // cells n-3..n+2 feed the face n-1/2
+  constexpr int LD = lane_dir(DIR);
+  const int np = int(u.extent(0));
+  const int first = shape.begin(DIR), last = shape.end(DIR);  // interior cells [first, last)
+  const int lane0 = shape.begin(LD);
+
+  par_for("flux_divergence", pencil_starts(np, shape, DIR, LANES), KOKKOS_LAMBDA(int p, int ks, int js, int is) {
+    // Index of cell n along DIR in lane l.
+    auto cell = [&](int n, int l, int& k, int& j, int& i) {
+      k = ks; j = js; i = is;
+      if constexpr (LD == 0) i = lane0 + (is - lane0) * LANES + l;
+      else j = lane0 + (js - lane0) * LANES + l;
+      if constexpr (DIR == 0) i = n;
+      else if constexpr (DIR == 1) j = n;
+      else k = n;
+    };
+    Real q[width][nv][LANES], f[width][nv][LANES], speed[width][LANES];
+    auto load = [&](int slot, int n) {
+      for (int l = 0; l < LANES; ++l) {
+        int k, j, i;
+        cell(n, l, k, j, i);
+        Real qc[nv], fc[nv];
+        for (int v = 0; v < nv; ++v) qc[v] = u(p, v, k, j, i);
+        const Primitive w = primitive_from_conserved(eos, qc);
+        euler_flux<DIR>(w, qc, fc);
+        for (int v = 0; v < nv; ++v) {
+          q[slot][v][l] = qc[v];
+          f[slot][v][l] = fc[v];
+        }
+        speed[slot][l] = signal_speed<DIR>(w);
+      }
+    };
+    for (int s = 0; s < width; ++s) load(s, first - 3 + s);
+    const Real inv_dx = 1.0 / dx(p, DIR);
+    Real left_face[nv][LANES];
+    for (int n = first; n <= last; ++n) {  // face n - 1/2
+      Real alpha[LANES];
+      for (int l = 0; l < LANES; ++l) {
+        alpha[l] = 0;
+        for (int s = 0; s < width; ++s) alpha[l] = speed[s][l] > alpha[l] ? speed[s][l] : alpha[l];
+      }
+      for (int v = 0; v < nv; ++v) {
+        Real face[LANES];
+        for (int l = 0; l < LANES; ++l) {
+          Real plus[width], minus[width];
+          for (int s = 0; s < width; ++s) {
+            plus[s] = 0.5 * (f[s][v][l] + alpha[l] * q[s][v][l]);
+            minus[s] = 0.5 * (f[s][v][l] - alpha[l] * q[s][v][l]);
+          }
+          // f+ from cells n-3..n+1 (centred on n-1); f- from n+2..n-2 (centred on n, mirrored).
+          face[l] = eno3_right_face(plus[0], plus[1], plus[2], plus[3], plus[4], bias) +
+                    eno3_right_face(minus[5], minus[4], minus[3], minus[2], minus[1], bias);
+        }
+        if (n > first)
+          for (int l = 0; l < LANES; ++l) {
+            int k, j, i;
+            cell(n - 1, l, k, j, i);
+            const Real d = -(face[l] - left_face[v][l]) * inv_dx;
+            du(p, v, k, j, i) = accumulate ? du(p, v, k, j, i) + d : d;
+          }
+        for (int l = 0; l < LANES; ++l) left_face[v][l] = face[l];
+      }
+      if (n == last) break;
+      // Slide the window one cell along the lines.
+      for (int s = 0; s < width - 1; ++s) {
+        for (int v = 0; v < nv; ++v)
+          for (int l = 0; l < LANES; ++l) {
+            q[s][v][l] = q[s + 1][v][l];
+            f[s][v][l] = f[s + 1][v][l];
+          }
+        for (int l = 0; l < LANES; ++l) speed[s][l] = speed[s + 1][l];
+      }
+      load(width - 1, n + 3);
+    }
+  });
+}
+
 }  // namespace
 
 template <int DIR>
 void add_flux_divergence(const EosParams& eos, const SchemeParams& scheme, const PatchShape& shape, const Pack5& u,
                          const RealView2& dx, const Pack5& du, bool accumulate) {
-  constexpr int nv = cons::count;
-  constexpr int width = 6;  // cells i-3..i+2 feed the face i-1/2
-  const int np = int(u.extent(0));
-  const int first = shape.begin(DIR), last = shape.end(DIR);  // interior cells [first, last)
-  const Real bias = scheme.eno3_bias;
-
-  par_for("flux_divergence", pencil_starts(np, shape, DIR), KOKKOS_LAMBDA(int p, int k0, int j0, int i0) {
-    Real q[width][nv], f[width][nv], speed[width];
-    // Loads cell n along the line into window slot `slot`: state, physical flux, signal speed.
-    auto load = [&](int slot, int n) {
-      const int k = DIR == 2 ? n : k0, j = DIR == 1 ? n : j0, i = DIR == 0 ? n : i0;
-      for (int v = 0; v < nv; ++v) q[slot][v] = u(p, v, k, j, i);
-      const Primitive w = primitive_from_conserved(eos, q[slot]);
-      euler_flux<DIR>(w, q[slot], f[slot]);
-      speed[slot] = signal_speed<DIR>(w);
-    };
-    for (int s = 0; s < width; ++s) load(s, first - 3 + s);
-    const Real inv_dx = 1.0 / dx(p, DIR);
-    Real left_face[nv];
-    for (int n = first; n <= last; ++n) {  // face n - 1/2
-      Real alpha = 0;
-      for (int s = 0; s < width; ++s) alpha = speed[s] > alpha ? speed[s] : alpha;
-      for (int v = 0; v < nv; ++v) {
-        Real plus[width], minus[width];
-        for (int s = 0; s < width; ++s) {
-          plus[s] = 0.5 * (f[s][v] + alpha * q[s][v]);
-          minus[s] = 0.5 * (f[s][v] - alpha * q[s][v]);
-        }
-        // f+ from cells n-3..n+1 (centred on n-1); f- from n+2..n-2 (centred on n, mirrored).
-        const Real face = eno3_right_face(plus[0], plus[1], plus[2], plus[3], plus[4], bias) +
-                          eno3_right_face(minus[5], minus[4], minus[3], minus[2], minus[1], bias);
-        if (n > first) {
-          const int c = n - 1;
-          const int k = DIR == 2 ? c : k0, j = DIR == 1 ? c : j0, i = DIR == 0 ? c : i0;
-          const Real d = -(face - left_face[v]) * inv_dx;
-          du(p, v, k, j, i) = accumulate ? du(p, v, k, j, i) + d : d;
-        }
-        left_face[v] = face;
-      }
-      if (n == last) break;
-      // Slide the window one cell along the line.
-      for (int s = 0; s < width - 1; ++s) {
-        for (int v = 0; v < nv; ++v) {
-          q[s][v] = q[s + 1][v];
-          f[s][v] = f[s + 1][v];
-        }
-        speed[s] = speed[s + 1];
-      }
-      load(width - 1, n + 3);
-    }
-  });
+  // Lanes must tile the patch's extent along the lane direction; a GPU build uses one lane
+  // per thread (its parallelism comes from the threads, and registers are scarce).
+  const int extent = shape.n[lane_dir(DIR)];
+#if defined(KOKKOS_ENABLE_CUDA) || defined(KOKKOS_ENABLE_HIP)
+  const bool wide = false;
+#else
+  const bool wide = extent % 4 == 0;
+#endif
+  if (wide) launch<DIR, 4>(eos, scheme.eno3_bias, shape, u, dx, du, accumulate);
+  else launch<DIR, 1>(eos, scheme.eno3_bias, shape, u, dx, du, accumulate);
 }
 
 template void add_flux_divergence<0>(const EosParams&, const SchemeParams&, const PatchShape&, const Pack5&,
