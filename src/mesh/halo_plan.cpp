@@ -96,9 +96,9 @@ HaloPlan build_halo_plan(const Quadtree& tree, const PatchShape& shape, const Bo
   }
   // Sends: the cells of ours that other ranks' ghosts read, in their receive order.
   std::vector<std::array<int, 2>> sends;
-  for (int peer = 0, nr = 1; peer < nr; ++peer) {
-    // Ranks are discovered from the tree's owners; walk each other rank's patches.
-    for (int g = 0; g < tree.size(); ++g) nr = std::max(nr, tree.node(g).owner + 1);
+  int nranks = 1;
+  for (int g = 0; g < tree.size(); ++g) nranks = std::max(nranks, tree.node(g).owner + 1);
+  for (int peer = 0; peer < nranks; ++peer) {
     if (peer == rank) continue;
     const long first = long(sends.size());
     for (int gid : tree.owned_by(peer))
