@@ -47,7 +47,10 @@ std::vector<double> interior_state(pbxshock::Simulation& sim) {
 TEST(Outputs, WallClockStopLeavesACheckpointThatResumes) {
   std::ostringstream log;
   auto full = testing_helpers::run_deck(small_deck("wall_full", "", ""), log);
-  std::filesystem::remove_all("wall_cut");
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0) std::filesystem::remove_all("wall_cut");  // one rank: the others would race it
+  MPI_Barrier(MPI_COMM_WORLD);
   // A wall-clock budget far below one step: the run stops at its first check, at step 0.
   auto cut = testing_helpers::run_deck(small_deck("wall_cut", param("max_wall_seconds", "double", "1e-9"), ""), log);
   EXPECT_LT(cut->clock().step, full->clock().step);
