@@ -3,11 +3,13 @@
 #pragma once
 #include <mpi.h>
 
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "input/deck_reader.hpp"
+#include "core/variables.hpp"
 #include "output/derived_fields.hpp"
 #include "run/run_config.hpp"
 #include "run/simulation.hpp"
@@ -44,6 +46,34 @@ inline std::unique_ptr<pbxshock::Simulation> run_deck(const std::string& xml, st
   auto sim = std::make_unique<pbxshock::Simulation>(config, defaulted, log);
   sim->run();
   return sim;
+}
+
+// The conserved variables of this rank's interior cells (2D runs), for bit-for-bit comparisons.
+inline std::vector<double> conserved_interior(pbxshock::Simulation& sim) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.solver().conserved());
+  const auto& s = sim.mesh().shape();
+  std::vector<double> v;
+  for (int p = 0; p < sim.mesh().num_local(); ++p)
+    for (int q = 0; q < pbxshock::cons::count; ++q)
+      for (int j = s.begin(1); j < s.end(1); ++j)
+        for (int i = s.begin(0); i < s.end(0); ++i) v.push_back(h(p, q, 0, j, i));
+  return v;
+}
+
+// The numeric rows of a CSV file with one header line.
+inline std::vector<std::vector<double>> csv_rows(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> r;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) r.push_back(std::stod(cell));
+    rows.push_back(r);
+  }
+  return rows;
 }
 
 // Sum over all ranks (tests that integrate errors over this rank's cells).

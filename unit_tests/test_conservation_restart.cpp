@@ -35,38 +35,12 @@ std::string periodic_blast_deck(const std::string& dir, const std::string& extra
   return d.str();
 }
 
-std::vector<double> conserved_copy(pbxshock::Simulation& sim) {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.solver().conserved());
-  const auto& s = sim.mesh().shape();
-  std::vector<double> v;
-  for (int p = 0; p < sim.mesh().num_local(); ++p)
-    for (int q = 0; q < pbxshock::cons::count; ++q)
-      for (int j = s.begin(1); j < s.end(1); ++j)
-        for (int i = s.begin(0); i < s.end(0); ++i) v.push_back(h(p, q, 0, j, i));
-  return v;
-}
-
-std::vector<std::vector<double>> history_rows(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> r;
-    std::stringstream s(line);
-    std::string cell;
-    while (std::getline(s, cell, ',')) r.push_back(std::stod(cell));
-    rows.push_back(r);
-  }
-  return rows;
-}
-
 }  // namespace
 
 TEST(Conservation, PeriodicRunConservesToRoundOff) {
   std::ostringstream log;
   testing_helpers::run_deck(periodic_blast_deck("conservation", ""), log);
-  const auto rows = history_rows("conservation/history.csv");
+  const auto rows = testing_helpers::csv_rows("conservation/history.csv");
   ASSERT_GT(rows.size(), 20u);
   // Columns: step, time, dt, mass, mom_x, mom_y, mom_z, energy. Sums of ~1500 cells of O(1)
   // values: round-off is ~1e-13 relative per step; allow 1e-12 over the run.
@@ -85,20 +59,20 @@ TEST(Conservation, PeriodicRunConservesToRoundOff) {
 TEST(Restart, BitForBitWithUninterruptedRun) {
   std::ostringstream log;
   auto full = testing_helpers::run_deck(periodic_blast_deck("restart_full", param("checkpoint_every", "int", "20")), log);
-  const auto reference = conserved_copy(*full);
+  const auto reference = testing_helpers::conserved_interior(*full);
   const long steps = full->clock().step;
   ASSERT_GT(steps, 25);
   auto resumed = testing_helpers::run_deck(
       periodic_blast_deck("restart_full", param("restart_from", "string", "restart_full/checkpoint_000020.h5")), log);
   EXPECT_EQ(resumed->clock().step, steps);
   EXPECT_EQ(resumed->clock().time, full->clock().time);
-  const auto again = conserved_copy(*resumed);
+  const auto again = testing_helpers::conserved_interior(*resumed);
   ASSERT_EQ(again.size(), reference.size());
   long differ = 0;
   for (size_t n = 0; n < again.size(); ++n) differ += again[n] != reference[n];
   EXPECT_EQ(differ, 0) << "cells differing after restart";
   // The history was cut back to step 20 and continued: one row per step, no duplicates.
-  const auto rows = history_rows("restart_full/history.csv");
+  const auto rows = testing_helpers::csv_rows("restart_full/history.csv");
   ASSERT_EQ(long(rows.size()), steps + 1);
   for (long n = 0; n <= steps; ++n) EXPECT_EQ(long(rows[n][0]), n);
 }

@@ -31,17 +31,6 @@ std::string small_deck(const std::string& dir, const std::string& time_extra, co
   return d.str();
 }
 
-std::vector<double> interior_state(pbxshock::Simulation& sim) {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sim.solver().conserved());
-  const auto& s = sim.mesh().shape();
-  std::vector<double> v;
-  for (int p = 0; p < sim.mesh().num_local(); ++p)
-    for (int q = 0; q < pbxshock::cons::count; ++q)
-      for (int j = s.begin(1); j < s.end(1); ++j)
-        for (int i = s.begin(0); i < s.end(0); ++i) v.push_back(h(p, q, 0, j, i));
-  return v;
-}
-
 }  // namespace
 
 TEST(Outputs, WallClockStopLeavesACheckpointThatResumes) {
@@ -60,7 +49,7 @@ TEST(Outputs, WallClockStopLeavesACheckpointThatResumes) {
   ASSERT_TRUE(std::filesystem::exists(name)) << name;
   auto resumed = testing_helpers::run_deck(small_deck("wall_cut", "", param("restart_from", "string", name)), log);
   EXPECT_EQ(resumed->clock().step, full->clock().step);
-  EXPECT_EQ(interior_state(*resumed), interior_state(*full));
+  EXPECT_EQ(testing_helpers::conserved_interior(*resumed), testing_helpers::conserved_interior(*full));
 }
 
 TEST(Outputs, ProbeSamplesEqualTheFieldValues) {
@@ -71,18 +60,13 @@ TEST(Outputs, ProbeSamplesEqualTheFieldValues) {
   std::ostringstream log;
   auto sim = testing_helpers::run_deck(small_deck("probe_check", "", "", probes), log);
   const long steps = sim->clock().step;
-  std::ifstream in("probe_check/probe_row.csv");
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line.rfind("step,time,s,x,y,z,density,", 0), 0u) << line;
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> r;
-    std::stringstream s(line);
-    std::string c;
-    while (std::getline(s, c, ',')) r.push_back(std::stod(c));
-    rows.push_back(r);
+  {
+    std::ifstream in("probe_check/probe_row.csv");
+    std::string header;
+    std::getline(in, header);
+    EXPECT_EQ(header.rfind("step,time,s,x,y,z,density,", 0), 0u) << header;
   }
+  const auto rows = testing_helpers::csv_rows("probe_check/probe_row.csv");
   const long samples = steps / 5 + 1;  // step 0 and every 5th step
   ASSERT_EQ(long(rows.size()), samples * 32);
   if (steps % 5 != 0) GTEST_SKIP() << "the last step is not a sampling step";
