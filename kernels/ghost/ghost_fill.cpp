@@ -17,6 +17,10 @@ void fill_ghosts(const GhostMap& map, const Pack5& u) {
     const long dst = long(e(n, ghost_col::dst_patch)) * nv * ncell + e(n, ghost_col::dst_cell);
     const int src_patch = e(n, ghost_col::src_patch);
     const int ops = e(n, ghost_col::ops);
+    // A map built for another mesh would write outside the pack: no bounds checking here.
+    PBX_DEVICE_ASSERT(e(n, ghost_col::dst_cell) >= 0 && e(n, ghost_col::dst_cell) < ncell, "ghost map: destination cell out of range");
+    PBX_DEVICE_ASSERT(e(n, ghost_col::dst_patch) >= 0 && e(n, ghost_col::dst_patch) < int(u.extent(0)), "ghost map: destination patch out of range");
+    PBX_DEVICE_ASSERT(src_patch == remote_source || (src_patch >= 0 && src_patch < int(u.extent(0))), "ghost map: source patch out of range");
     if (src_patch == remote_source) {
       const long slot = long(e(n, ghost_col::src_cell)) * nv;
       for (int v = 0; v < nv; ++v) data[dst + v * ncell] = recv(slot + v);

@@ -30,6 +30,8 @@ void compute_output_fields(const EosParams& eos, const PatchShape& shape, const 
 void gather_output_fields(const EosParams& eos, const Pack5& u, const IntView2& cells, const RealView2& values) {
   par_for_1d("gather_output_fields", long(cells.extent(0)), KOKKOS_LAMBDA(const long n) {
     const int p = cells(n, 0), k = cells(n, 1), j = cells(n, 2), i = cells(n, 3);
+    PBX_DEVICE_ASSERT(p >= 0 && p < int(u.extent(0)) && k < int(u.extent(2)) && j < int(u.extent(3)) && i < int(u.extent(4)),
+                      "probe cell outside the pack");
     Real q[cons::count], f[num_output_fields];
     for (int v = 0; v < cons::count; ++v) q[v] = u(p, v, k, j, i);
     derive(eos, q, f);
