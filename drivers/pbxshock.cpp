@@ -76,6 +76,10 @@ int run(int argc, char** argv, int rank, int nranks) {
     sim.run();
   } catch (const InputError&) {
     throw;
+  } catch (const CollectiveRunError& e) {
+    // Every rank has the same message: print it once and finish MPI cleanly.
+    if (rank == 0) std::cerr << "pbxshock: run failed: " << e.what() << std::endl;
+    code = exit_run_error;
   } catch (const std::exception& e) {
     // A run error may strike one rank only (a bad cell, a failed write): say it and stop all.
     std::cerr << "pbxshock: run failed" << (nranks > 1 ? " on rank " + std::to_string(rank) : std::string()) << ": "

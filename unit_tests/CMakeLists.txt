@@ -61,3 +61,15 @@ if(PBX_NO_PARAVIEW EQUAL 0)
 else()
   message(STATUS "pbxshock: python3-paraview not found; the ParaView XDMF test is not registered")
 endif()
+# A run that leaves the EOS's domain stops with exit code 3 and one message naming the cell,
+# on 1 rank and on 2 (no MPI_Abort race, no hang).
+foreach(variant 1 2)
+  set(OUTDIR ${CMAKE_CURRENT_BINARY_DIR}/vacuum_${variant})
+  configure_file(decks/vacuum.xml.in ${CMAKE_CURRENT_BINARY_DIR}/vacuum_${variant}.xml @ONLY)
+endforeach()
+add_test(NAME run.bad_state_exits_3 COMMAND bash -c
+  "out=$($<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_BINARY_DIR}/vacuum_1.xml 2>&1); code=$?; echo \"$out\" | tail -3; [ $code -eq 3 ] && [ $(echo \"$out\" | grep -c 'run failed: non-physical state in patch .* cell (.*) at x=.*that state is in') -eq 1 ] && [ -f ${CMAKE_CURRENT_BINARY_DIR}/vacuum_1/fields_000001.h5 ]")
+set_tests_properties(run.bad_state_exits_3 PROPERTIES TIMEOUT 60 ENVIRONMENT "${PBX_TEST_ENV}")
+add_test(NAME mpi2.bad_state_exits_3 COMMAND bash -c
+  "out=$(${PBX_MPIEXEC} ${PBX_MPI_FLAGS_TEXT} $<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_BINARY_DIR}/vacuum_2.xml 2>&1); code=$?; echo \"$out\" | tail -3; [ $code -eq 3 ] && [ $(echo \"$out\" | grep -c 'run failed: non-physical state in patch .* (found on rank') -eq 1 ] && [ -f ${CMAKE_CURRENT_BINARY_DIR}/vacuum_2/fields_000001.h5 ]")
+set_tests_properties(mpi2.bad_state_exits_3 PROPERTIES TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1")

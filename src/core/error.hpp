@@ -14,6 +14,12 @@ struct RunError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A RunError that every rank throws with the same message (a collective check failed), so the
+// run can end cleanly with one message instead of an MPI_Abort race.
+struct CollectiveRunError : RunError {
+  using RunError::RunError;
+};
+
 constexpr int exit_input_error = 2;
 constexpr int exit_run_error = 3;
 

@@ -153,7 +153,17 @@ RunSummary Simulation::run() {
       MPI_Bcast(&stop, 1, MPI_INT, 0, MPI_COMM_WORLD);
       if (stop) { summary.stop_reason = "reached max_wall_seconds"; break; }
     }
-    dt = solver_->stable_dt();
+    try {
+      dt = solver_->stable_dt();
+    } catch (const CollectiveRunError& e) {
+      // Keep the evidence: the failing state goes out as one more field dump.
+      const long index = clock_.field_index;
+      write_fields();
+      char name[64];
+      std::snprintf(name, sizeof(name), "fields_%06ld.xmf", index);
+      throw CollectiveRunError(std::string(e.what()) + " at step " + std::to_string(clock_.step) + ", t = " +
+                               std::to_string(clock_.time) + " s; that state is in " + path(name));
+    }
     double target = tc.end_time;
     if (clock_.next_field_time < target) target = clock_.next_field_time;
     const bool lands = clock_.time + dt >= target;

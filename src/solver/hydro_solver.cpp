@@ -77,8 +77,23 @@ void HydroSolver::report_bad_state() {
               << " Pa, c^2 " << c2 << " m2/s2";
           break;
         }
-  if (msg.str().empty()) msg << "non-physical state on another rank";
-  throw RunError(msg.str());
+  // Every rank is here (the check was an Allreduce): the lowest rank that found a bad cell
+  // tells the others, and all throw the same error.
+  int rank, nranks;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  int mine = msg.str().empty() ? nranks : rank, root = nranks;
+  MPI_Allreduce(&mine, &root, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  std::string text = msg.str();
+  if (root < nranks) {
+    long n = long(text.size());
+    MPI_Bcast(&n, 1, MPI_LONG, root, MPI_COMM_WORLD);
+    text.resize(n);
+    MPI_Bcast(text.data(), int(n), MPI_CHAR, root, MPI_COMM_WORLD);
+  } else {
+    text = "non-physical state (a NaN in a ghost cell?) found by the time-step check";
+  }
+  throw CollectiveRunError(text + (nranks > 1 ? " (found on rank " + std::to_string(root) + ")" : std::string()));
 }
 
 }  // namespace pbxshock
