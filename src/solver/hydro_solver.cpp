@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/variables.hpp"
+#include "flux/euler_flux.hpp"
 #include "mesh/halo_plan.hpp"
 #include "reduce/cfl.hpp"
 #include "update/rk3_stage.hpp"
@@ -65,10 +66,8 @@ void HydroSolver::report_bad_state() {
         for (int i = s.begin(0); i < s.end(0); ++i) {
           Real q[cons::count];
           for (int v = 0; v < cons::count; ++v) q[v] = h(p, v, k, j, i);
-          const double rho = q[cons::density];
-          const double ke = 0.5 * (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / rho;
-          const double pr = eos_pressure(eos_, rho, (q[cons::energy] - ke) / rho);
-          const double c2 = eos_sound_speed_sq(eos_, rho, pr);
+          const Primitive w = primitive_from_conserved(eos_, q);  // the kernels' own formula
+          const double rho = w.rho, pr = w.p, c2 = w.c2;
           if (rho > 0 && c2 > 0 && std::isfinite(pr) && std::isfinite(q[cons::energy])) continue;
           const auto& g = mesh_.geometry(p);
           msg << "non-physical state in patch " << mesh_.local_gids()[p] << " cell (" << i - s.ng[0] << ","
