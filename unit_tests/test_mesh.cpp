@@ -1,0 +1,84 @@
+// Quadtree and halo-plan unit tests, against counts and indices worked out by hand.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "core/variables.hpp"
+#include "mesh/halo_plan.hpp"
+#include "mesh/mesh.hpp"
+
+using namespace pbxshock;
+
+TEST(Quadtree, NeighbourTablesPeriodicAndNot) {
+  // 3 x 2 patches, periodic in x only. Patch gids run x fastest: gid = x + 3 y.
+  Quadtree t(2, {3, 2, 1}, {true, false, false}, 1);
+  ASSERT_EQ(t.size(), 6);
+  const auto& corner = t.node(0);  // (0, 0)
+  EXPECT_EQ(corner.neighbour[neighbour_slot(1, 0, 0)], 1);
+  EXPECT_EQ(corner.neighbour[neighbour_slot(-1, 0, 0)], 2);   // wraps in x
+  EXPECT_EQ(corner.neighbour[neighbour_slot(0, 1, 0)], 3);
+  EXPECT_EQ(corner.neighbour[neighbour_slot(0, -1, 0)], -1);  // wall in y
+  EXPECT_EQ(corner.neighbour[neighbour_slot(-1, 1, 0)], 5);   // wrapped diagonal
+  EXPECT_EQ(corner.neighbour[neighbour_slot(0, 0, 1)], -1);   // no z in 2D
+  EXPECT_EQ(corner.neighbour[neighbour_slot(0, 0, 0)], 0);
+  LogicalLocation l;
+  l.lx = {2, 1, 0};
+  EXPECT_EQ(t.find(l), 5);
+  l.lx = {3, 1, 0};
+  EXPECT_EQ(t.find(l), -1);
+}
+
+TEST(Quadtree, BlockPartitionOverRanks) {
+  Quadtree t(2, {4, 2, 1}, {false, false, false}, 3);
+  std::vector<int> count(3, 0);
+  int last_owner = 0;
+  for (int g = 0; g < t.size(); ++g) {
+    EXPECT_GE(t.node(g).owner, last_owner);  // contiguous blocks in gid order
+    last_owner = t.node(g).owner;
+    ++count[t.node(g).owner];
+  }
+  EXPECT_EQ(count[0] + count[1] + count[2], 8);
+  for (int c : count) EXPECT_GE(c, 2);
+}
+
+TEST(HaloPlan, EveryGhostCellOnceWithTheRightOps) {
+  // 2 x 2 patches of 4 x 4 cells, 3 ghosts: each patch has 10 x 10 - 4 x 4 = 84 ghost cells.
+  MeshSpec m;
+  m.dim = 2;
+  m.cells = {8, 8, 1};
+  m.patch_cells = {4, 4, 1};
+  BoundaryConditions bc;
+  bc.kind[0] = BoundaryKind::reflecting;  // x_low
+  bc.kind[3] = BoundaryKind::piston;      // y_high
+  bc.piston_speed[3] = 7.0;
+  Mesh mesh(m, bc, 0, 1);
+  const HaloPlan& plan = mesh.halo();
+  ASSERT_EQ(plan.map.size(), 4 * 84);
+  EXPECT_TRUE(plan.sends.empty());
+  auto e = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plan.map.entries);
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plan.map.side_velocity);
+  EXPECT_DOUBLE_EQ(v(3), -7.0);  // a high side drives material in the -y direction
+  const int nx = 10;
+  std::set<std::pair<int, int>> seen;
+  int flipped = 0, pushed = 0;
+  for (long n = 0; n < plan.map.size(); ++n) {
+    EXPECT_TRUE(seen.insert({e(n, ghost_col::dst_patch), e(n, ghost_col::dst_cell)}).second) << "ghost cell filled twice";
+    const int ops = e(n, ghost_col::ops);
+    flipped += (ops & ghost_op::flip_x) != 0;
+    pushed += ((ops & ghost_op::piston_mask) >> ghost_op::piston_shift) == 4;  // side 3 + 1
+    // The source of a ghost cell is never a ghost cell itself.
+    const int sc = e(n, ghost_col::src_cell), si = sc % nx, sj = sc / nx;
+    EXPECT_TRUE(si >= 3 && si < 7 && sj >= 3 && sj < 7) << "source (" << si << "," << sj << ") is not interior";
+  }
+  // Reflecting x_low: patches 0 and 2, 3 ghost columns x 10 rows each.
+  EXPECT_EQ(flipped, 2 * 3 * 10);
+  EXPECT_EQ(pushed, 2 * 3 * 10);
+  // The mirror of ghost column i = 2 (first outside) is interior column 3 of the same row.
+  for (long n = 0; n < plan.map.size(); ++n) {
+    if (e(n, ghost_col::dst_patch) != 0 || !(e(n, ghost_col::ops) & ghost_op::flip_x)) continue;
+    const int dc = e(n, ghost_col::dst_cell), di = dc % nx, dj = dc / nx;
+    if (dj < 3 || dj >= 7) continue;
+    EXPECT_EQ(e(n, ghost_col::src_patch), 0);
+    EXPECT_EQ(e(n, ghost_col::src_cell), dj * nx + (5 - di));
+  }
+}
