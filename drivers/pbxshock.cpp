@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/mpi_broadcast.hpp"
 #include "input/deck_reader.hpp"
 #include "input/describe.hpp"
 #include "run/run_config.hpp"
@@ -38,10 +39,7 @@ std::string broadcast_file(const std::string& path, int rank) {
   }
   MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
   if (status) throw pbxshock::InputError(path + ": cannot open the deck file");
-  long n = long(text.size());
-  MPI_Bcast(&n, 1, MPI_LONG, 0, MPI_COMM_WORLD);
-  text.resize(n);
-  MPI_Bcast(text.data(), int(n), MPI_CHAR, 0, MPI_COMM_WORLD);
+  pbxshock::broadcast_string(text, 0);
   return text;
 }
 

@@ -11,9 +11,6 @@ struct IndexBox {
   int k0 = 0, k1 = 0;   // [k0, k1)
   int j0 = 0, j1 = 0;
   int i0 = 0, i1 = 0;
-  KOKKOS_INLINE_FUNCTION long size() const {
-    return long(np) * (k1 - k0) * (j1 - j0) * (i1 - i0);
-  }
 };
 
 // Tiles of one full row of i by up to 4 rows of j: measured fastest on OpenMP (perf/RESULTS.md,

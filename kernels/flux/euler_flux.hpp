@@ -38,6 +38,13 @@ KOKKOS_INLINE_FUNCTION void euler_flux(const Primitive& w, const Real* q, Real* 
   f[cons::energy] = (q[cons::energy] + w.p) * un;
 }
 
+// Whether a cell's state lies in the EOS's domain: positive density, real sound speed, finite
+// values (NaN fails every comparison, so the tests are written to catch it). One predicate for
+// the time-step check on the device and the bad-cell report on the host.
+KOKKOS_INLINE_FUNCTION bool admissible(const Primitive& w, Real total_energy) {
+  return w.rho > 0 && w.c2 > 0 && w.p - w.p == 0 && total_energy - total_energy == 0;
+}
+
 template <int DIR>
 KOKKOS_INLINE_FUNCTION Real signal_speed(const Primitive& w) {
   return math::fabs(w.u[DIR]) + math::sqrt(w.c2 > 0 ? w.c2 : 0.0);

@@ -19,8 +19,7 @@ Real max_signal_rate(const EosParams& eos, const PatchShape& shape, const Pack5&
         Real cell = 0;
         const Real c = math::sqrt(w.c2);
         for (int d = 0; d < dim; ++d) cell += (math::fabs(w.u[d]) + c) / dx(p, d);
-        // NaN fails every comparison, so the test is written to catch it.
-        const bool ok = (w.rho > 0) && (w.c2 > 0) && (cell < bad_state_rate) && (q[cons::energy] == q[cons::energy]);
+        const bool ok = admissible(w, q[cons::energy]) && cell < bad_state_rate;
         r = math::fmax(r, ok ? cell : bad_state_rate);
       },
       Kokkos::Max<Real>(rate));

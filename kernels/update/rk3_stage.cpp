@@ -3,13 +3,11 @@
 
 namespace pbxshock {
 
-void rk3_combine(const PatchShape& shape, const Rk3Weights& w, Real dt, const Pack5& u0,
-                 const Pack5& du, const Pack5& u) {
+void rk3_combine(const Rk3Weights& w, Real dt, const Pack5& u0, const Pack5& du, const Pack5& u) {
   // One contiguous stream over the whole pack, ghosts included (they are refilled before they
   // are read): 3x faster than a tiled loop over the interior, which touches 4 x nvar short rows
   // at a time. du must be finite in the ghosts (it is allocated zeroed and only the interior is
   // ever written).
-  (void)shape;
   const Real a = w.a, b = w.b;
   Real* uu = u.data();
   const Real* uu0 = u0.data();

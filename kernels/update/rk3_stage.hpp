@@ -11,7 +11,7 @@ struct Rk3Weights {
 };
 constexpr Rk3Weights rk3_stage_weights[3] = {{0.0, 1.0}, {0.75, 0.25}, {1.0 / 3.0, 2.0 / 3.0}};
 
-void rk3_combine(const PatchShape& shape, const Rk3Weights& w, Real dt, const Pack5& u0,
-                 const Pack5& du, const Pack5& u);
+// Streams over the whole pack, ghosts included; du must be finite there (allocate it zeroed).
+void rk3_combine(const Rk3Weights& w, Real dt, const Pack5& u0, const Pack5& du, const Pack5& u);
 
 }  // namespace pbxshock

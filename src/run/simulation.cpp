@@ -159,10 +159,8 @@ RunSummary Simulation::run() {
       // Keep the evidence: the failing state goes out as one more field dump.
       const long index = clock_.field_index;
       write_fields();
-      char name[64];
-      std::snprintf(name, sizeof(name), "fields_%06ld.xmf", index);
       throw CollectiveRunError(std::string(e.what()) + " at step " + std::to_string(clock_.step) + ", t = " +
-                               std::to_string(clock_.time) + " s; that state is in " + path(name));
+                               std::to_string(clock_.time) + " s; that state is in " + path(numbered("fields", index, ".xmf")));
     }
     double target = tc.end_time;
     if (clock_.next_field_time < target) target = clock_.next_field_time;

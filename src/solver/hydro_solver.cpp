@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/mpi_broadcast.hpp"
 #include "core/variables.hpp"
 #include "flux/euler_flux.hpp"
 #include "mesh/halo_plan.hpp"
@@ -50,7 +51,7 @@ void HydroSolver::step(double dt) {
   Kokkos::deep_copy(u0_, u);
   for (int stage = 0; stage < 3; ++stage) {
     compute_rate(u);
-    rk3_combine(mesh_.shape(), rk3_stage_weights[stage], dt, u0_, du_, u);
+    rk3_combine(rk3_stage_weights[stage], dt, u0_, du_, u);
   }
 }
 
@@ -67,8 +68,8 @@ void HydroSolver::report_bad_state() {
           Real q[cons::count];
           for (int v = 0; v < cons::count; ++v) q[v] = h(p, v, k, j, i);
           const Primitive w = primitive_from_conserved(eos_, q);  // the kernels' own formula
+          if (admissible(w, q[cons::energy])) continue;
           const double rho = w.rho, pr = w.p, c2 = w.c2;
-          if (rho > 0 && c2 > 0 && std::isfinite(pr) && std::isfinite(q[cons::energy])) continue;
           const auto& g = mesh_.geometry(p);
           msg << "non-physical state in patch " << mesh_.local_gids()[p] << " cell (" << i - s.ng[0] << ","
               << j - s.ng[1] << "," << k - s.ng[2] << ") at x=(" << g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0] << ", "
@@ -84,14 +85,9 @@ void HydroSolver::report_bad_state() {
   int mine = msg.str().empty() ? nranks : rank, root = nranks;
   MPI_Allreduce(&mine, &root, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
   std::string text = msg.str();
-  if (root < nranks) {
-    long n = long(text.size());
-    MPI_Bcast(&n, 1, MPI_LONG, root, MPI_COMM_WORLD);
-    text.resize(n);
-    MPI_Bcast(text.data(), int(n), MPI_CHAR, root, MPI_COMM_WORLD);
-  } else {
-    text = "non-physical state (a NaN in a ghost cell?) found by the time-step check";
-  }
+  if (root == nranks)  // the kernel flagged a rate the host scan does not reproduce
+    throw CollectiveRunError("non-physical state found by the time-step check (signal speed beyond 1e300 1/s)");
+  broadcast_string(text, root);
   throw CollectiveRunError(text + (nranks > 1 ? " (found on rank " + std::to_string(root) + ")" : std::string()));
 }
 
