@@ -12,7 +12,12 @@ namespace bench {
 struct Problem {
   std::unique_ptr<pbxshock::Mesh> mesh;
   std::unique_ptr<pbxshock::HydroSolver> solver;
-  pbxshock::EosParams eos{pbxshock::EosKind::ideal_gas, 1.4, 0.0, 2.5};
+  pbxshock::MaterialModel material = ideal_gas();
+  static pbxshock::MaterialModel ideal_gas() {
+    pbxshock::MaterialModel m;
+    m.thermal.cv = 2.5;
+    return m;
+  }
   long cells() const { return mesh->global_cells(); }
 };
 
@@ -24,8 +29,8 @@ inline Problem make_problem(int n, int patch) {
   m.cells = {n, n, 1};
   m.patch_cells = {patch, patch, 1};
   BoundaryConditions bc;
-  pr.mesh = std::make_unique<Mesh>(m, bc, 0, 1);
-  pr.solver = std::make_unique<HydroSolver>(*pr.mesh, pr.eos, SchemeParams{2.0}, 0.5);
+  pr.mesh = std::make_unique<Mesh>(m, bc, 0, 1, pr.material.vars);
+  pr.solver = std::make_unique<HydroSolver>(*pr.mesh, pr.material, SchemeParams{2.0}, 0.5);
   InitialCondition ic;
   ic.kind = InitialKind::quadrants;
   ic.split[0] = ic.split[1] = 0.5;
@@ -38,7 +43,7 @@ inline Problem make_problem(int n, int patch) {
   for (int lp = 0; lp < pr.mesh->num_local(); ++lp)
     for (int d = 0; d < 3; ++d) h(lp, d) = pr.mesh->geometry(lp).x0[d];
   Kokkos::deep_copy(x0, h);
-  set_initial_state(ic, pr.eos, pr.mesh->shape(), x0, pr.mesh->dx(), pr.solver->conserved());
+  set_initial_state(ic, pr.material, pr.mesh->shape(), x0, pr.mesh->dx(), pr.solver->conserved());
   pr.solver->fill_ghosts(pr.solver->conserved());
   Kokkos::fence();
   return pr;

@@ -15,9 +15,9 @@ static void BM_FluxDivergence(benchmark::State& state) {
   auto pr = bench::make_problem(512, 32);
   const auto& s = pr.mesh->shape();
   const int np = pr.mesh->num_local();
-  Pack5 du("du", np, cons::count, s.total(2), s.total(1), s.total(0));
+  Pack5 du("du", np, pr.material.vars.nvar, s.total(2), s.total(1), s.total(0));
   for (auto _ : state) {
-    add_flux_divergence<DIR>(pr.eos, SchemeParams{2.0}, s, pr.solver->conserved(), pr.mesh->dx(), du, false);
+    add_flux_divergence<DIR>(pr.material, SchemeParams{2.0}, s, pr.solver->conserved(), pr.mesh->dx(), du, false);
     Kokkos::fence();
   }
   state.counters["cells_per_s"] = benchmark::Counter(double(pr.cells()) * state.iterations(), benchmark::Counter::kIsRate);
@@ -28,9 +28,9 @@ BENCHMARK_TEMPLATE(BM_FluxDivergence, 1)->Unit(benchmark::kMillisecond)->UseReal
 static void BM_EosDerivedFields(benchmark::State& state) {
   auto pr = bench::make_problem(512, 32);
   const auto& s = pr.mesh->shape();
-  Pack5 out("out", pr.mesh->num_local(), num_output_fields, s.total(2), s.total(1), s.total(0));
+  Pack5 out("out", pr.mesh->num_local(), int(output_fields(pr.material).size()), s.total(2), s.total(1), s.total(0));
   for (auto _ : state) {
-    compute_output_fields(pr.eos, s, pr.solver->conserved(), out);
+    compute_output_fields(pr.material, s, pr.solver->conserved(), out);
     Kokkos::fence();
   }
   state.counters["cells_per_s"] = benchmark::Counter(double(pr.cells()) * state.iterations(), benchmark::Counter::kIsRate);

@@ -3,7 +3,9 @@
 #pragma once
 #include <mpi.h>
 
+#include <algorithm>
 #include <fstream>
+#include <stdexcept>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -46,6 +48,66 @@ inline std::unique_ptr<pbxshock::Simulation> run_deck(const std::string& xml, st
   auto sim = std::make_unique<pbxshock::Simulation>(config, defaulted, log);
   sim->run();
   return sim;
+}
+
+// Runs a deck already read into a parameter list (e.g. a shipped deck with overrides).
+inline std::unique_ptr<pbxshock::Simulation> run_deck_list(const Teuchos::ParameterList& user, std::ostream& log) {
+  Teuchos::ParameterList defaulted;
+  const auto config = pbxshock::read_run_config(user, &defaulted);
+  auto sim = std::make_unique<pbxshock::Simulation>(config, defaulted, log);
+  sim->run();
+  return sim;
+}
+
+// A deck shipped under inputs/, read as a user would give it.
+inline Teuchos::ParameterList shipped_deck(const std::string& relative) {
+  return pbxshock::read_deck_file(std::string(PBX_SOURCE_DIR) + "/" + relative);
+}
+
+// Field `name` of every interior cell (see samples()).
+inline CellSamples samples(pbxshock::Simulation& sim, const std::string& name) {
+  const int f = sim.field_index(name);
+  if (f < 0) throw std::runtime_error("no output field " + name);
+  return samples(sim, f);
+}
+
+// Mean of a field over the cells with x in [a, b] (all ranks).
+double global_sum(double v);
+inline double mean_over(pbxshock::Simulation& sim, const std::string& name, double a, double b) {
+  const auto s = samples(sim, name);
+  double sum = 0, n = 0;
+  for (size_t k = 0; k < s.x.size(); ++k)
+    if (s.x[k] >= a && s.x[k] <= b) { sum += s.value[k]; n += 1; }
+  return global_sum(sum) / global_sum(n);
+}
+
+// The largest x (1D runs, all ranks) where field `name` is still beyond `level` coming from
+// the left: the position of a right-running front, interpolated linearly between cells.
+inline double front_position(pbxshock::Simulation& sim, const std::string& name, double level, bool rising_to_left) {
+  const auto s = samples(sim, name);
+  std::vector<std::pair<double, double>> xv;
+  for (size_t k = 0; k < s.x.size(); ++k) xv.push_back({s.x[k], s.value[k]});
+  // Gather every rank's cells on all ranks (1D runs are small).
+  int n = int(xv.size()), nranks;
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  std::vector<int> counts(nranks), offsets(nranks, 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  for (int r = 1; r < nranks; ++r) offsets[r] = offsets[r - 1] + 2 * counts[r - 1];
+  std::vector<int> counts2(nranks);
+  for (int r = 0; r < nranks; ++r) counts2[r] = 2 * counts[r];
+  std::vector<double> mine, all(offsets.back() + counts2.back());
+  for (auto& p : xv) { mine.push_back(p.first); mine.push_back(p.second); }
+  MPI_Allgatherv(mine.data(), 2 * n, MPI_DOUBLE, all.data(), counts2.data(), offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  std::vector<std::pair<double, double>> cells;
+  for (size_t k = 0; k + 1 < all.size(); k += 2) cells.push_back({all[k], all[k + 1]});
+  std::sort(cells.begin(), cells.end());
+  double front = -1;
+  for (size_t k = 0; k + 1 < cells.size(); ++k) {
+    const double a = cells[k].second - level, b = cells[k + 1].second - level;
+    const bool crosses = rising_to_left ? (a >= 0 && b < 0) : (a <= 0 && b > 0);
+    if (crosses) front = cells[k].first + (cells[k + 1].first - cells[k].first) * a / (a - b);
+  }
+  return front;
 }
 
 // The conserved variables of this rank's interior cells (2D runs), for bit-for-bit comparisons.

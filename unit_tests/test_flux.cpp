@@ -6,7 +6,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "flux/euler_flux.hpp"
+#include "flux/material_flux.hpp"
 #include "recon/eno3.hpp"
 #include "run_helpers.hpp"
 
@@ -15,32 +15,69 @@ using testing_helpers::param;
 
 TEST(EulerFlux, HandValues) {
   // rho = 2, u = (3, -1, 0.5), p = 5, gamma = 1.4: E = p/(gamma-1) + rho|u|^2/2 = 12.5 + 10.25.
-  const EosParams eos{EosKind::ideal_gas, 1.4, 0, 718};
+  MaterialModel eos;  // ideal gas, gamma 1.4
   const Real q[5] = {2.0, 6.0, -2.0, 1.0, 12.5 + 10.25};
   const Primitive w = primitive_from_conserved(eos, q);
   EXPECT_NEAR(w.p, 5.0, 1e-12);
   Real f[5];
-  euler_flux<0>(w, q, f);
+  material_flux<0>(w, q, 5, f);
   EXPECT_NEAR(f[0], 6.0, 1e-12);             // rho u
   EXPECT_NEAR(f[1], 2 * 9 + 5.0, 1e-12);      // rho u^2 + p
   EXPECT_NEAR(f[2], -6.0, 1e-12);            // rho u v
   EXPECT_NEAR(f[4], (22.75 + 5) * 3, 1e-12);  // (E + p) u
-  euler_flux<1>(w, q, f);
+  material_flux<1>(w, q, 5, f);
   EXPECT_NEAR(f[0], -2.0, 1e-12);
   EXPECT_NEAR(f[2], 2 * 1 + 5.0, 1e-12);
-  euler_flux<2>(w, q, f);
+  material_flux<2>(w, q, 5, f);
   EXPECT_NEAR(f[3], 2 * 0.25 + 5.0, 1e-12);
   EXPECT_NEAR(signal_speed<0>(w), 3 + std::sqrt(1.4 * 5 / 2), 1e-12);
 }
 
+TEST(EulerFlux, StressEntersMomentumAndEnergyFluxes) {
+  // A solid cell (plane strain, one elastic branch, G = 10 GPa): rho = 2000, u = (100, -50),
+  // S = (xx, yy, zz, xy) = (2e8, -1e8, -1e8, 5e7) Pa, stored as rho S. SPEC §1:
+  // F_x(rho u_i) = rho u_i u_x + p delta_ix - S_ix; F_x(rho E) = (rho E + p) u_x - S_ix u_i;
+  // F_x(rho S) = rho S u_x; c_L^2 = c^2 + 4 G / (3 rho).
+  MaterialModel m;
+  m.eos.kind = EosKind::stiffened_gas;
+  m.eos.gamma = 4.4;
+  m.eos.p_inf = 6e8;
+  m.strength.kind = StrengthKind::elastic_plastic;
+  m.strength.n_branches = 1;
+  m.strength.G[0] = 10e9;
+  m.strength.yield = 1e12;
+  m.vars = make_layout(2, 1, false);
+  ASSERT_EQ(m.vars.nvar, 9);
+  const double rho = 2000, e = 1e6, S[4] = {2e8, -1e8, -1e8, 5e7};
+  Real q[9] = {rho, rho * 100, rho * -50, 0, rho * (e + 0.5 * (100 * 100 + 50 * 50))};
+  for (int c = 0; c < 4; ++c) q[5 + c] = rho * S[c];
+  const Primitive w = primitive_from_conserved(m, q);
+  const double p = eos_pressure(m.eos, rho, e);
+  EXPECT_NEAR(w.p, p, 1e-6);
+  EXPECT_NEAR(w.c2, eos_sound_speed_sq(m.eos, rho, e) + 4.0 / 3.0 * 10e9 / rho, 1e-6);
+  Real f[9];
+  material_flux<0>(w, q, 9, f);
+  EXPECT_NEAR(f[1], rho * 100 * 100 + p - 2e8, 1e-3);
+  EXPECT_NEAR(f[2], rho * -50 * 100 - 5e7, 1e-3);
+  EXPECT_NEAR(f[4], (q[4] + p) * 100 - (2e8 * 100 + 5e7 * -50), 1e-2);
+  EXPECT_NEAR(f[5], rho * 2e8 * 100, 1e-2);
+  material_flux<1>(w, q, 9, f);
+  EXPECT_NEAR(f[1], rho * 100 * -50 - 5e7, 1e-3);
+  EXPECT_NEAR(f[2], rho * 50 * 50 + p + 1e8, 1e-3);
+  EXPECT_NEAR(f[4], (q[4] + p) * -50 - (5e7 * 100 + -1e8 * -50), 1e-2);
+}
+
 TEST(EulerFlux, SplitEno3IsConsistent) {
   // Five identical cells: f+ + f- = (F + a q)/2 + (F - a q)/2 = F for any alpha and bias.
-  const EosParams eos{EosKind::stiffened_gas, 4.4, 6e8, 4186};
+  MaterialModel eos;
+  eos.eos.kind = EosKind::stiffened_gas;
+  eos.eos.gamma = 4.4;
+  eos.eos.p_inf = 6e8;
   const Real q[5] = {1000.0, 500.0, 0.0, 0.0, 0.0};
-  Real qq[5] = {q[0], q[1], q[2], q[3], eos_internal_energy(eos, 1000.0, 1e8) * 1000.0 + 0.5 * 500.0 * 500.0 / 1000.0};
+  Real qq[5] = {q[0], q[1], q[2], q[3], eos_internal_energy(eos.eos, 1000.0, 1e8) * 1000.0 + 0.5 * 500.0 * 500.0 / 1000.0};
   const Primitive w = primitive_from_conserved(eos, qq);
   Real f[5];
-  euler_flux<0>(w, qq, f);
+  material_flux<0>(w, qq, 5, f);
   const Real alpha = signal_speed<0>(w);
   for (Real bias : {1.0, 2.0})
     for (int v = 0; v < 5; ++v) {

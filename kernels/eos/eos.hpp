@@ -1,40 +1,96 @@
-// Equations of state as point functions on a by-value POD parameter struct.
-// The host turns the deck's choice into an EosKind; kernels switch on it (no virtual calls).
+// Equations of state as point functions on a by-value POD parameter struct. The host turns the
+// deck's choice into an EosKind; kernels switch on it (no virtual calls).
 //
-// Stiffened gas (Harlow & Amsden; Menikoff & Plohr, Rev. Mod. Phys. 61 (1989) §2):
-//   p = (gamma - 1) rho e - gamma p_inf
-//   c^2 = gamma (p + p_inf) / rho
-//   T = (p + p_inf) / ((gamma - 1) rho c_v)
-// The ideal gas is the special case p_inf = 0 and shares the same formulas.
+// Every EOS here is of Mie-Grueneisen form, linear in the specific internal energy:
+//   p(rho, e) = a(rho) + b(rho) e,        b = rho Gamma(rho)
+// so one set of formulas gives the pressure, its inverse e(rho, p) and the sound speed
+//   c^2 = (dp/drho)_s = (dp/drho)_e + (p / rho^2) (dp/de)_rho = a' + b' e + p b / rho^2
+// (Menikoff & Plohr, Rev. Mod. Phys. 61 (1989), eq. 2.5). Each kind supplies a and b:
+//   ideal gas      a = 0,                     b = (gamma - 1) rho
+//   stiffened gas  a = -gamma p_inf,          b = (gamma - 1) rho
+//   HMX (SPEC 2.1) a = p_c - b e_c,           b = rho (Gamma0 + Z) - Z rho0, Gamma(V) = Gamma0 + Z (1 - V/V0)
+//   Us-Up (2.2)    us_up.hpp
+// The HMX Grueneisen parameter uses a = Gamma0 + Z (not the source's Gamma0 + b) so that
+// Gamma(V0) = Gamma0, as SPEC §2.1 directs.
+// The cold energy e_cold(rho) is what the thermal model subtracts before turning energy into
+// temperature: p_inf / rho for the stiffened gas (so T = (p + p_inf) / ((gamma-1) rho c_v)),
+// e_c for HMX, zero otherwise.
 #pragma once
 #include "core/types.hpp"
+#include "eos/birch_murnaghan.hpp"
+#include "eos/us_up.hpp"
 
 namespace pbxshock {
 
-enum class EosKind : int { ideal_gas = 0, stiffened_gas = 1 };
+enum class EosKind : int { ideal_gas = 0, stiffened_gas = 1, birch_murnaghan = 2, us_up = 3 };
 
 struct EosParams {
   EosKind kind = EosKind::ideal_gas;
-  Real gamma = 1.4;
-  Real p_inf = 0.0;  // Pa, zero for the ideal gas
-  Real cv = 718.0;   // J/(kg K)
+  Real gamma = 1.4;       // ideal and stiffened gases
+  Real p_inf = 0.0;       // Pa, stiffened gas
+  Real rho0 = 1900.0;     // kg/m^3, reference density (Birch-Murnaghan, Us-Up)
+  Real K0 = 16.5e9;       // Pa, Birch-Murnaghan bulk modulus
+  Real K0_prime = 8.7;    // Birch-Murnaghan dK/dp
+  Real gamma0 = 1.3;      // Grueneisen parameter at rho0 (Birch-Murnaghan, Us-Up)
+  Real Z = 0.2;           // Birch-Murnaghan: Gamma(V) = Gamma0 + Z (1 - V/V0)
+  Real e0 = 0.0;          // J/kg, Birch-Murnaghan cold energy at V0
+  Real c0 = 1750.0;       // m/s, Us-Up bulk sound speed
+  Real s = 2.2;           // Us-Up slope
 };
 
+struct EosForm {
+  ReferenceCurve curve;  // p = a + b e
+  Real e_cold;           // J/kg
+};
+
+KOKKOS_INLINE_FUNCTION EosForm eos_form(const EosParams& m, Real rho) {
+  EosForm f{};
+  switch (m.kind) {
+    case EosKind::ideal_gas:
+    case EosKind::stiffened_gas:
+      f.curve.a = -m.gamma * m.p_inf;
+      f.curve.da_drho = 0;
+      f.curve.b = (m.gamma - 1.0) * rho;
+      f.curve.db_drho = m.gamma - 1.0;
+      f.e_cold = m.p_inf / rho;
+      break;
+    case EosKind::birch_murnaghan: {
+      const ColdCurve c = birch_murnaghan_cold(m.rho0, m.K0, m.K0_prime, m.e0, rho);
+      f.curve.b = rho * (m.gamma0 + m.Z) - m.Z * m.rho0;
+      f.curve.db_drho = m.gamma0 + m.Z;
+      f.curve.a = c.p - f.curve.b * c.e;
+      f.curve.da_drho = c.dp_drho - f.curve.db_drho * c.e - f.curve.b * c.de_drho;
+      f.e_cold = c.e;
+      break;
+    }
+    case EosKind::us_up:
+      f.curve = us_up_reference(m.rho0, m.c0, m.s, m.gamma0, rho);
+      f.e_cold = 0;
+      break;
+  }
+  return f;
+}
+
 KOKKOS_INLINE_FUNCTION Real eos_pressure(const EosParams& m, Real rho, Real e) {
-  return (m.gamma - 1.0) * rho * e - m.gamma * m.p_inf;
+  const EosForm f = eos_form(m, rho);
+  return f.curve.a + f.curve.b * e;
 }
 
 KOKKOS_INLINE_FUNCTION Real eos_internal_energy(const EosParams& m, Real rho, Real p) {
-  return (p + m.gamma * m.p_inf) / ((m.gamma - 1.0) * rho);
+  const EosForm f = eos_form(m, rho);
+  return (p - f.curve.a) / f.curve.b;
 }
 
 // Returns c^2; a non-positive value flags a state outside the EOS's domain.
-KOKKOS_INLINE_FUNCTION Real eos_sound_speed_sq(const EosParams& m, Real rho, Real p) {
-  return m.gamma * (p + m.p_inf) / rho;
+KOKKOS_INLINE_FUNCTION Real eos_sound_speed_sq(const EosForm& f, Real rho, Real e, Real p) {
+  return f.curve.da_drho + f.curve.db_drho * e + p * f.curve.b / (rho * rho);
 }
 
-KOKKOS_INLINE_FUNCTION Real eos_temperature(const EosParams& m, Real rho, Real p) {
-  return (p + m.p_inf) / ((m.gamma - 1.0) * rho * m.cv);
+KOKKOS_INLINE_FUNCTION Real eos_sound_speed_sq(const EosParams& m, Real rho, Real e) {
+  const EosForm f = eos_form(m, rho);
+  return eos_sound_speed_sq(f, rho, e, f.curve.a + f.curve.b * e);
 }
+
+KOKKOS_INLINE_FUNCTION Real eos_cold_energy(const EosParams& m, Real rho) { return eos_form(m, rho).e_cold; }
 
 }  // namespace pbxshock

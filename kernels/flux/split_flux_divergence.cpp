@@ -7,7 +7,7 @@
 #include "flux/split_flux_divergence.hpp"
 
 #include "core/variables.hpp"
-#include "flux/euler_flux.hpp"
+#include "flux/material_flux.hpp"
 #include "recon/eno3.hpp"
 
 namespace pbxshock {
@@ -31,10 +31,13 @@ IndexBox pencil_starts(int np, const PatchShape& s, int dir, int lanes) {
   return b;
 }
 
-template <int DIR, int LANES>
-void launch(const EosParams& eos, Real bias, const PatchShape& shape, const Pack5& u, const RealView2& dx,
+// NVMAX sizes the register window; the variable count itself is the material's (nvar <= NVMAX),
+// a compile-time 5 for a fluid so its loops unroll.
+template <int DIR, int LANES, int NVMAX>
+void launch(const MaterialModel& mat, Real bias, const PatchShape& shape, const Pack5& u, const RealView2& dx,
             const Pack5& du, bool accumulate) {
-  constexpr int nv = cons::count;
+  constexpr int nvmax = NVMAX;
+  const int nvar = mat.vars.nvar;
   constexpr int width = 6;  // cells n-3..n+2 feed the face n-1/2
   constexpr int LD = lane_dir(DIR);
   const int np = int(u.extent(0));
@@ -51,15 +54,16 @@ void launch(const EosParams& eos, Real bias, const PatchShape& shape, const Pack
       else if constexpr (DIR == 1) j = n;
       else k = n;
     };
-    Real q[width][nv][LANES], f[width][nv][LANES], speed[width][LANES];
+    const int nv = NVMAX == cons::count ? cons::count : nvar;
+    Real q[width][nvmax][LANES], f[width][nvmax][LANES], speed[width][LANES];
     auto load = [&](int slot, int n) {
       for (int l = 0; l < LANES; ++l) {
         int k, j, i;
         cell(n, l, k, j, i);
-        Real qc[nv], fc[nv];
+        Real qc[nvmax], fc[nvmax];
         for (int v = 0; v < nv; ++v) qc[v] = u(p, v, k, j, i);
-        const Primitive w = primitive_from_conserved(eos, qc);
-        euler_flux<DIR>(w, qc, fc);
+        const Primitive w = primitive_from_conserved(mat, qc);
+        material_flux<DIR>(w, qc, nv, fc);
         for (int v = 0; v < nv; ++v) {
           q[slot][v][l] = qc[v];
           f[slot][v][l] = fc[v];
@@ -69,7 +73,7 @@ void launch(const EosParams& eos, Real bias, const PatchShape& shape, const Pack
     };
     for (int s = 0; s < width; ++s) load(s, first - 3 + s);
     const Real inv_dx = 1.0 / dx(p, DIR);
-    Real left_face[nv][LANES];
+    Real left_face[nvmax][LANES];
     for (int n = first; n <= last; ++n) {  // face n - 1/2
       Real alpha[LANES];
       for (int l = 0; l < LANES; ++l) {
@@ -115,7 +119,7 @@ void launch(const EosParams& eos, Real bias, const PatchShape& shape, const Pack
 }  // namespace
 
 template <int DIR>
-void add_flux_divergence(const EosParams& eos, const SchemeParams& scheme, const PatchShape& shape, const Pack5& u,
+void add_flux_divergence(const MaterialModel& mat, const SchemeParams& scheme, const PatchShape& shape, const Pack5& u,
                          const RealView2& dx, const Pack5& du, bool accumulate) {
   // Lanes must tile the patch's extent along the lane direction; a GPU build uses one lane
   // per thread (its parallelism comes from the threads, and registers are scarce).
@@ -125,15 +129,26 @@ void add_flux_divergence(const EosParams& eos, const SchemeParams& scheme, const
 #else
   const bool wide = extent % 4 == 0;
 #endif
-  if (wide) launch<DIR, 4>(eos, scheme.eno3_bias, shape, u, dx, du, accumulate);
-  else launch<DIR, 1>(eos, scheme.eno3_bias, shape, u, dx, du, accumulate);
+  const int nvar = mat.vars.nvar;
+  const Real b = scheme.eno3_bias;
+  if (nvar == cons::count) {
+    if (wide) launch<DIR, 4, cons::count>(mat, b, shape, u, dx, du, accumulate);
+    else launch<DIR, 1, cons::count>(mat, b, shape, u, dx, du, accumulate);
+  } else if (nvar <= 16) {
+    if (wide) launch<DIR, 4, 16>(mat, b, shape, u, dx, du, accumulate);
+    else launch<DIR, 1, 16>(mat, b, shape, u, dx, du, accumulate);
+  } else {
+    // Many Maxwell branches: one lane keeps the window small.
+    PBX_DEVICE_ASSERT(nvar <= max_flux_variables, "too many variables for the flux kernel");
+    launch<DIR, 1, max_flux_variables>(mat, b, shape, u, dx, du, accumulate);
+  }
 }
 
-template void add_flux_divergence<0>(const EosParams&, const SchemeParams&, const PatchShape&, const Pack5&,
+template void add_flux_divergence<0>(const MaterialModel&, const SchemeParams&, const PatchShape&, const Pack5&,
                                      const RealView2&, const Pack5&, bool);
-template void add_flux_divergence<1>(const EosParams&, const SchemeParams&, const PatchShape&, const Pack5&,
+template void add_flux_divergence<1>(const MaterialModel&, const SchemeParams&, const PatchShape&, const Pack5&,
                                      const RealView2&, const Pack5&, bool);
-template void add_flux_divergence<2>(const EosParams&, const SchemeParams&, const PatchShape&, const Pack5&,
+template void add_flux_divergence<2>(const MaterialModel&, const SchemeParams&, const PatchShape&, const Pack5&,
                                      const RealView2&, const Pack5&, bool);
 
 }  // namespace pbxshock

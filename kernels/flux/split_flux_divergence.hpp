@@ -3,7 +3,7 @@
 // applied component-wise.
 #pragma once
 #include "core/patch_shape.hpp"
-#include "eos/eos.hpp"
+#include "material/material.hpp"
 
 namespace pbxshock {
 
@@ -15,7 +15,7 @@ struct SchemeParams {
 // du = -(F_{i+1/2} - F_{i-1/2}) / dx_DIR over the interior, added to du when `accumulate`,
 // else assigned. u must have its ghosts filled. dx is (patch, dir).
 template <int DIR>
-void add_flux_divergence(const EosParams& eos, const SchemeParams& scheme, const PatchShape& shape, const Pack5& u,
+void add_flux_divergence(const MaterialModel& mat, const SchemeParams& scheme, const PatchShape& shape, const Pack5& u,
                          const RealView2& dx, const Pack5& du, bool accumulate);
 
 }  // namespace pbxshock

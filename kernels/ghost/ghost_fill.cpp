@@ -12,6 +12,7 @@ void fill_ghosts(const GhostMap& map, const Pack5& u) {
   const int nv = int(u.extent(1));
   const long ncell = long(u.extent(2)) * u.extent(3) * u.extent(4);
   const RealView1 recv = map.recv_buffer;
+  const VarLayout vars = map.vars;
   Real* data = u.data();
   par_for_1d("fill_ghosts", map.size(), KOKKOS_LAMBDA(const long n) {
     const long dst = long(e(n, ghost_col::dst_patch)) * nv * ncell + e(n, ghost_col::dst_cell);
@@ -29,7 +30,15 @@ void fill_ghosts(const GhostMap& map, const Pack5& u) {
       for (int v = 0; v < nv; ++v) data[dst + v * ncell] = data[src + v * ncell];
     }
     for (int d = 0; d < 3; ++d)
-      if (ops & (1 << d)) data[dst + cons::momentum(d) * ncell] *= -1.0;
+      if (ops & (1 << d)) {
+        data[dst + cons::momentum(d) * ncell] *= -1.0;
+        // Shear components xy (3), xz (4), yz (5) that have d as one index.
+        for (int b = 0; b < vars.n_branches; ++b)
+          for (int c = 3; c < vars.n_stress; ++c) {
+            const bool has_d = c == 3 ? d < 2 : c == 4 ? d != 1 : d > 0;
+            if (has_d) data[dst + vars.stress(b, c) * ncell] *= -1.0;
+          }
+      }
     const int piston = (ops & ghost_op::piston_mask) >> ghost_op::piston_shift;
     if (piston) {
       // Prescribe the normal velocity, keep density and specific internal energy.

@@ -2,7 +2,7 @@
 // and what to do to it on the way. Built on the host from the quadtree's neighbour tables and
 // the boundary conditions (src/mesh/ghost_map_builder), filled on the device by one kernel.
 #pragma once
-#include "core/types.hpp"
+#include "core/var_layout.hpp"
 
 namespace pbxshock {
 
@@ -30,6 +30,8 @@ struct GhostMap {
   IntView2 entries;          // (n, ghost_col::count); cells are flat (k, j, i) offsets
   RealView1 side_velocity;   // (6): inflow normal velocity of each side's piston
   RealView1 recv_buffer;     // values received from other ranks
+  // A reflecting wall negates the shear stresses with one index normal to it (xy, xz, yz).
+  VarLayout vars;
   long size() const { return long(entries.extent(0)); }
 };
 

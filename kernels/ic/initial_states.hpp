@@ -10,6 +10,7 @@ enum class InitialKind : int { uniform = 0, shock_tube = 1, quadrants = 2, isent
 
 struct FlowState {
   Real rho = 1, u[3] = {0, 0, 0}, p = 1;
+  Real T = 0;  // K; when positive the state is (rho, T) and p is not used
 };
 
 struct InitialCondition {

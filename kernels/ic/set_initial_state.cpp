@@ -1,19 +1,23 @@
 // Kernel that evaluates the initial condition at every interior cell centre.
 #include "ic/set_initial_state.hpp"
 
+#include "core/par_for.hpp"
 #include "core/variables.hpp"
 
 namespace pbxshock {
 
-void set_initial_state(const InitialCondition& ic, const EosParams& eos, const PatchShape& shape,
+void set_initial_state(const InitialCondition& ic, const MaterialModel& m, const PatchShape& shape,
                        const RealView2& x0, const RealView2& dx, const Pack5& u) {
+  const VarLayout v = m.vars;
   const int ng0 = shape.ng[0], ng1 = shape.ng[1], ng2 = shape.ng[2];
   par_for("set_initial_state", interior_box(int(u.extent(0)), shape), KOKKOS_LAMBDA(int p, int k, int j, int i) {
     const int idx[3] = {i - ng0, j - ng1, k - ng2};
     Real x[3];
     for (int d = 0; d < 3; ++d) x[d] = x0(p, d) + (idx[d] + 0.5) * dx(p, d);
     const FlowState s = initial_state(ic, x);
-    const Real e = eos_internal_energy(eos, s.rho, s.p);
+    const Real pure[tarver_species] = {1, 0, 0, 0};
+    const Real e = s.T > 0 ? eos_cold_energy(m.eos, s.rho) + thermal_energy(m.thermal, pure, s.T)
+                           : eos_internal_energy(m.eos, s.rho, s.p);
     u(p, cons::density, k, j, i) = s.rho;
     Real kinetic = 0;
     for (int d = 0; d < 3; ++d) {
@@ -21,6 +25,8 @@ void set_initial_state(const InitialCondition& ic, const EosParams& eos, const P
       kinetic += 0.5 * s.rho * s.u[d] * s.u[d];
     }
     u(p, cons::energy, k, j, i) = s.rho * e + kinetic;
+    for (int n = cons::count; n < v.nvar; ++n) u(p, n, k, j, i) = 0;
+    if (v.has_species()) u(p, v.species0, k, j, i) = s.rho;
   });
 }
 

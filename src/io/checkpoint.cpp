@@ -12,10 +12,18 @@
 namespace pbxshock {
 
 namespace {
+// Every variable of the pack: the five hydro ones by name, then the material's branch
+// stresses and species as conserved_variable_NN (their meaning is the deck's layout).
 std::vector<PackField> conserved_fields(const Pack5& u) {
-  return {{"conserved_density", u, cons::density}, {"conserved_momentum_x", u, cons::mom_x},
-          {"conserved_momentum_y", u, cons::mom_y}, {"conserved_momentum_z", u, cons::mom_z},
-          {"conserved_energy", u, cons::energy}};
+  std::vector<PackField> f = {{"conserved_density", u, cons::density}, {"conserved_momentum_x", u, cons::mom_x},
+                              {"conserved_momentum_y", u, cons::mom_y}, {"conserved_momentum_z", u, cons::mom_z},
+                              {"conserved_energy", u, cons::energy}};
+  for (int v = cons::count; v < int(u.extent(1)); ++v) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "conserved_variable_%02d", v);
+    f.push_back({name, u, v});
+  }
+  return f;
 }
 }  // namespace
 

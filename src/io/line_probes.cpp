@@ -10,12 +10,13 @@
 
 namespace pbxshock {
 
-LinePlotProbes::LinePlotProbes(const std::vector<ProbeSpec>& specs, const Mesh& mesh, const std::string& dir,
-                               long restart_step) {
+LinePlotProbes::LinePlotProbes(const std::vector<ProbeSpec>& specs, const Mesh& mesh, const MaterialModel& material,
+                               const std::string& dir, long restart_step)
+    : material_(material), num_fields_(int(output_fields(material).size())) {
   const auto& s = mesh.shape();
   const auto& m = mesh.spec();
   std::string header = "step,time,s,x,y,z";
-  for (const char* f : output_field_names) header += std::string(",") + f;
+  for (const auto& f : output_fields(material)) header += "," + f.name;
   for (const auto& spec : specs) {
     Probe pr;
     pr.spec = spec;
@@ -53,25 +54,26 @@ LinePlotProbes::LinePlotProbes(const std::vector<ProbeSpec>& specs, const Mesh& 
     for (size_t n = 0; n < cells.size(); ++n)
       for (int c = 0; c < 4; ++c) h(n, c) = cells[n][c];
     Kokkos::deep_copy(pr.cells, h);
-    pr.values = RealView2("probe_values", cells.size(), num_output_fields);
+    pr.values = RealView2("probe_values", cells.size(), num_fields_);
     probes_.push_back(std::move(pr));
   }
 }
 
-void LinePlotProbes::sample(long step, double time, const EosParams& eos, const Pack5& u) {
+void LinePlotProbes::sample(long step, double time, const Pack5& u) {
+  const int nf = num_fields_;
   for (auto& pr : probes_) {
     if (step % pr.spec.every != 0) continue;
-    gather_output_fields(eos, u, pr.cells, pr.values);
+    gather_output_fields(material_, u, pr.cells, pr.values);
     auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pr.values);
-    std::vector<double> mine(size_t(pr.spec.points) * num_output_fields, 0.0), all(mine.size(), 0.0);
+    std::vector<double> mine(size_t(pr.spec.points) * nf, 0.0), all(mine.size(), 0.0);
     for (size_t c = 0; c < pr.point_of_cell.size(); ++c)
-      for (int f = 0; f < num_output_fields; ++f) mine[pr.point_of_cell[c] * num_output_fields + f] = h(c, f);
+      for (int f = 0; f < nf; ++f) mine[pr.point_of_cell[c] * nf + f] = h(c, f);
     MPI_Reduce(mine.data(), all.data(), int(all.size()), MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
     if (!pr.csv->writer()) continue;
     auto& out = pr.csv->row();
     for (int n = 0; n < pr.spec.points; ++n) {
       out << step << "," << time << "," << pr.s[n] << "," << pr.x[0][n] << "," << pr.x[1][n] << "," << pr.x[2][n];
-      for (int f = 0; f < num_output_fields; ++f) out << "," << all[n * num_output_fields + f];
+      for (int f = 0; f < nf; ++f) out << "," << all[n * nf + f];
       out << "\n";
     }
     pr.csv->flush();

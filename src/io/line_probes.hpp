@@ -11,9 +11,10 @@ namespace pbxshock {
 
 class LinePlotProbes {
  public:
-  LinePlotProbes(const std::vector<ProbeSpec>& specs, const Mesh& mesh, const std::string& directory, long restart_step);
+  LinePlotProbes(const std::vector<ProbeSpec>& specs, const Mesh& mesh, const MaterialModel& material,
+                 const std::string& directory, long restart_step);
   // Samples every probe due at this step (collective).
-  void sample(long step, double time, const EosParams& eos, const Pack5& u);
+  void sample(long step, double time, const Pack5& u);
 
  private:
   struct Probe {
@@ -25,6 +26,8 @@ class LinePlotProbes {
     RealView2 values;
   };
   std::vector<Probe> probes_;
+  MaterialModel material_;
+  int num_fields_;
 };
 
 }  // namespace pbxshock

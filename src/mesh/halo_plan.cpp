@@ -67,7 +67,8 @@ void for_each_ghost(const Quadtree& tree, const PatchShape& s, const BoundaryCon
 }  // namespace
 
 HaloPlan build_halo_plan(const Quadtree& tree, const PatchShape& shape, const BoundaryConditions& bc,
-                         int rank, int nvar) {
+                         int rank, const VarLayout& vars) {
+  const int nvar = vars.nvar;
   std::vector<int> local_index(tree.size(), -1);
   {
     const auto mine = tree.owned_by(rank);
@@ -121,6 +122,7 @@ HaloPlan build_halo_plan(const Quadtree& tree, const PatchShape& shape, const Bo
   Kokkos::deep_copy(plan.send_entries, hs);
   plan.send_buffer = RealView1("halo_send_buffer", sends.size() * nvar);
   plan.map.recv_buffer = RealView1("halo_recv_buffer", slot * nvar);
+  plan.map.vars = vars;
 
   plan.map.side_velocity = RealView1("piston_side_velocity", 6);
   auto hv = Kokkos::create_mirror_view(plan.map.side_velocity);

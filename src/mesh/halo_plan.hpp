@@ -5,7 +5,7 @@
 namespace pbxshock {
 
 HaloPlan build_halo_plan(const Quadtree& tree, const PatchShape& shape, const BoundaryConditions& bc,
-                         int rank, int nvar);
+                         int rank, const VarLayout& vars);
 
 // Fills all ghost cells of `u`: packs and exchanges off-rank cells over MPI, then runs the
 // one ghost-fill kernel for on-rank copies, received cells and physical boundaries.

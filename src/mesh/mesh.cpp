@@ -25,7 +25,7 @@ std::array<long, 3> root_patches(const MeshSpec& m) {
 }
 }  // namespace
 
-Mesh::Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nranks)
+Mesh::Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nranks, const VarLayout& vars)
     : spec_(spec),
       shape_(make_shape(spec)),
       tree_(spec.dim, root_patches(spec), {bc.periodic(0), bc.periodic(1), bc.periodic(2)}, nranks),
@@ -53,7 +53,7 @@ Mesh::Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nra
   }
   Kokkos::deep_copy(dx_, hdx);
   Kokkos::deep_copy(volume_, hvol);
-  halo_ = build_halo_plan(tree_, shape_, bc, rank, cons::count);
+  halo_ = build_halo_plan(tree_, shape_, bc, rank, vars);
 }
 
 long Mesh::global_cells() const { return long(tree_.size()) * shape_.interior_cells(); }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/patch_shape.hpp"
+#include "core/var_layout.hpp"
 #include "ghost/ghost_map.hpp"
 #include "mesh/boundary.hpp"
 #include "mesh/quadtree.hpp"
@@ -34,7 +35,8 @@ struct HaloPlan {
 
 class Mesh {
  public:
-  Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nranks);
+  // vars: the layout of the state the halo exchange moves (its size and its stress components).
+  Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nranks, const VarLayout& vars = VarLayout());
 
   const MeshSpec& spec() const { return spec_; }
   const PatchShape& shape() const { return shape_; }

@@ -18,8 +18,11 @@ void add_state(ListSpec& s, const std::string& prefix, const std::string& where,
   s.real(prefix + "pressure", p, "Pa", "Pressure " + where + ".");
 }
 
+const Real pure_species[tarver_species] = {1, 0, 0, 0};
+
 FlowState read_state(const Teuchos::ParameterList& p, const std::string& path, const std::string& prefix,
-                     const EosParams& eos, int normal = -1) {
+                     const MaterialModel& mat, int normal = -1) {
+  const EosParams& eos = mat.eos;
   FlowState s;
   s.rho = p.get<double>(prefix + "density");
   s.p = p.get<double>(prefix + "pressure");
@@ -30,9 +33,17 @@ FlowState read_state(const Teuchos::ParameterList& p, const std::string& path, c
     s.u[1] = p.get<double>(prefix + "velocity_y");
     s.u[2] = p.get<double>(prefix + "velocity_z");
   }
-  if (!(s.p + eos.p_inf > 0))
+  if (p.isParameter(prefix + "temperature")) s.T = p.get<double>(prefix + "temperature");
+  const bool gas = eos.kind == EosKind::ideal_gas || eos.kind == EosKind::stiffened_gas;
+  if (gas && s.T <= 0 && !(s.p + eos.p_inf > 0))
     throw InputError(path + "/" + prefix + "pressure: " + number_text(s.p) +
                      " Pa is not admissible; the EOS needs pressure + p_inf > 0");
+  // The state must have a real sound speed (a solid in deep tension, a gas below zero).
+  const double e = s.T > 0 ? eos_cold_energy(eos, s.rho) + thermal_energy(mat.thermal, pure_species, s.T)
+                           : eos_internal_energy(eos, s.rho, s.p);
+  if (!(eos_sound_speed_sq(eos, s.rho, e) > 0))
+    throw InputError(path + "/" + prefix + (s.T > 0 ? "temperature" : "pressure") +
+                     ": the state (density " + number_text(s.rho) + " kg/m^3) has no real sound speed in this EOS");
   return s;
 }
 
@@ -48,6 +59,8 @@ ListSpec initial_condition_parameters() {
   uniform.name = "Uniform";
   uniform.doc = "A uniform state.";
   add_state(uniform, "", "everywhere", 1, 1e5, true);
+  uniform.real("temperature", 0, "K", "When positive, the state is set by density and temperature (the pressure is ignored): "
+               "e = e_cold(rho) + e_th(T) of the pure material.", 0);
   ListSpec tube;
   tube.name = "Shock Tube";
   tube.doc = "A planar Riemann problem: two uniform states separated at `position` along `direction`.";
@@ -73,11 +86,11 @@ ListSpec initial_condition_parameters() {
   return s;
 }
 
-InitialCondition read_initial_condition(const Teuchos::ParameterList& p, const EosParams& eos, int dim) {
+InitialCondition read_initial_condition(const Teuchos::ParameterList& p, const MaterialModel& eos, int dim) {
   InitialCondition ic;
   const auto type = p.get<std::string>("type");
   const std::string base = "Initial Condition/";
-  ic.gamma = eos.gamma;
+  ic.gamma = eos.eos.gamma;
   if (type == "uniform") {
     ic.kind = InitialKind::uniform;
     ic.state[0] = read_state(p.sublist("Uniform"), base + "Uniform", "", eos);
@@ -100,7 +113,7 @@ InitialCondition read_initial_condition(const Teuchos::ParameterList& p, const E
     for (int n = 0; n < 4; ++n) ic.state[n] = read_state(q, base + "Quadrants", std::string(quadrant_names[n]) + "_", eos);
   } else {
     if (dim != 2) throw InputError(base + "type: \"isentropic_vortex\" needs Mesh/dimensions = 2");
-    if (eos.kind != EosKind::ideal_gas) throw InputError(base + "type: \"isentropic_vortex\" needs Material/eos = ideal_gas");
+    if (eos.eos.kind != EosKind::ideal_gas) throw InputError(base + "type: \"isentropic_vortex\" needs Material/eos = ideal_gas");
     ic.kind = InitialKind::isentropic_vortex;
     const auto& v = p.sublist("Isentropic Vortex");
     ic.vortex_strength = v.get<double>("strength");

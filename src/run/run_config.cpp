@@ -27,8 +27,8 @@ RunConfig read_run_config(const Teuchos::ParameterList& user, Teuchos::Parameter
   c.scheme = read_numerics(p.sublist("Numerics"));
   c.mesh = read_mesh(p.sublist("Mesh"));
   c.boundaries = read_boundaries(p.sublist("Boundary"), c.mesh.dim);
-  c.eos = read_material(p.sublist("Material"));
-  c.initial = read_initial_condition(p.sublist("Initial Condition"), c.eos, c.mesh.dim);
+  c.material = read_material(p.sublist("Material"), c.mesh.dim, c.time.end_time, &c.material_summary);
+  c.initial = read_initial_condition(p.sublist("Initial Condition"), c.material, c.mesh.dim);
   c.output = read_output(p.sublist("Output"), p.sublist("Probes"), c.mesh);
   if (defaulted) *defaulted = p;
   return c;

@@ -6,11 +6,11 @@
 
 #include <Teuchos_ParameterList.hpp>
 
-#include "eos/eos.hpp"
 #include "flux/split_flux_divergence.hpp"
 #include "ic/initial_states.hpp"
 #include "input/param_spec.hpp"
 #include "mesh/boundary.hpp"
+#include "material/material.hpp"
 #include "mesh/mesh.hpp"
 
 namespace pbxshock {
@@ -19,6 +19,7 @@ struct TimeControl {
   double end_time = 0.2;   // s
   long max_steps = 1000000;
   double cfl = 0.5;
+  double max_dt = 0;            // s; 0: no limit beyond the stability limits
   double max_wall_seconds = 0;  // 0: no limit
 };
 
@@ -44,7 +45,8 @@ struct RunConfig {
   SchemeParams scheme;
   MeshSpec mesh;
   BoundaryConditions boundaries;
-  EosParams eos;
+  MaterialModel material;
+  std::string material_summary;  // what the reader derived (lumped branches), for the log
   InitialCondition initial;
   OutputConfig output;
 };
@@ -63,9 +65,10 @@ MeshSpec read_mesh(const Teuchos::ParameterList& p);
 ListSpec boundary_parameters();
 BoundaryConditions read_boundaries(const Teuchos::ParameterList& p, int dim);
 ListSpec material_parameters();
-EosParams read_material(const Teuchos::ParameterList& p);
+// dim fixes the stress layout; end_time the Maxwell lumping; summary receives a log line.
+MaterialModel read_material(const Teuchos::ParameterList& p, int dim, double end_time, std::string* summary);
 ListSpec initial_condition_parameters();
-InitialCondition read_initial_condition(const Teuchos::ParameterList& p, const EosParams& eos, int dim);
+InitialCondition read_initial_condition(const Teuchos::ParameterList& p, const MaterialModel& material, int dim);
 ListSpec output_parameters();
 OutputConfig read_output(const Teuchos::ParameterList& out, const Teuchos::ParameterList& probes, const MeshSpec& mesh);
 

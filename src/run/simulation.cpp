@@ -17,6 +17,7 @@
 #include "io/hdf5_patch_file.hpp"
 #include "io/xdmf.hpp"
 #include "output/derived_fields.hpp"
+#include "reduce/reaction_totals.hpp"
 #include "reduce/totals.hpp"
 
 namespace pbxshock {
@@ -38,10 +39,12 @@ std::string numbered(const std::string& stem, long n, const std::string& ext) {
 
 Simulation::Simulation(const RunConfig& config, const Teuchos::ParameterList& deck, std::ostream& log)
     : config_(config), log_(log) {
-  mesh_ = std::make_unique<Mesh>(config.mesh, config.boundaries, mpi_rank(), mpi_size());
-  solver_ = std::make_unique<HydroSolver>(*mesh_, config.eos, config.scheme, config.time.cfl);
+  const MaterialModel& mat = config.material;
+  mesh_ = std::make_unique<Mesh>(config.mesh, config.boundaries, mpi_rank(), mpi_size(), mat.vars);
+  solver_ = std::make_unique<HydroSolver>(*mesh_, mat, config.scheme, config.time.cfl, config.time.max_dt);
   const auto& s = mesh_->shape();
-  output_fields_ = Pack5("output_fields", mesh_->num_local(), num_output_fields, s.total(2), s.total(1), s.total(0));
+  field_list_ = output_fields(mat);
+  output_fields_ = Pack5("output_fields", mesh_->num_local(), int(field_list_.size()), s.total(2), s.total(1), s.total(0));
 
   const bool restart = !config.output.restart_from.empty();
   if (restart) {
@@ -53,7 +56,7 @@ Simulation::Simulation(const RunConfig& config, const Teuchos::ParameterList& de
     for (int lp = 0; lp < mesh_->num_local(); ++lp)
       for (int d = 0; d < 3; ++d) h(lp, d) = mesh_->geometry(lp).x0[d];
     Kokkos::deep_copy(x0, h);
-    set_initial_state(config.initial, config.eos, s, x0, mesh_->dx(), solver_->conserved());
+    set_initial_state(config.initial, mat, s, x0, mesh_->dx(), solver_->conserved());
   }
 
   if (is_root()) {
@@ -62,27 +65,35 @@ Simulation::Simulation(const RunConfig& config, const Teuchos::ParameterList& de
   }
   MPI_Barrier(MPI_COMM_WORLD);
   const long restart_step = restart ? clock_.step : -1;
-  history_ = std::make_unique<CsvSeries>(path("history.csv"), "step,time,dt,mass,momentum_x,momentum_y,momentum_z,energy",
-                                         restart_step, is_root());
-  probes_ = std::make_unique<LinePlotProbes>(config.output.probes, *mesh_, config.output.directory, restart_step);
+  history_ = std::make_unique<CsvSeries>(
+      path("history.csv"), "step,time,dt,mass,momentum_x,momentum_y,momentum_z,energy,final_gas_mass,max_temperature",
+      restart_step, is_root());
+  probes_ = std::make_unique<LinePlotProbes>(config.output.probes, *mesh_, mat, config.output.directory, restart_step);
 }
 
 Simulation::~Simulation() = default;
 
+int Simulation::field_index(const std::string& name) const {
+  for (size_t f = 0; f < field_list_.size(); ++f)
+    if (field_list_[f].name == name) return int(f);
+  return -1;
+}
+
 Kokkos::View<Real*****, Layout, Kokkos::HostSpace> Simulation::host_output_fields() {
-  compute_output_fields(config_.eos, mesh_->shape(), solver_->conserved(), output_fields_);
+  compute_output_fields(config_.material, mesh_->shape(), solver_->conserved(), output_fields_);
   return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), output_fields_);
 }
 
 void Simulation::write_fields() {
-  compute_output_fields(config_.eos, mesh_->shape(), solver_->conserved(), output_fields_);
+  compute_output_fields(config_.material, mesh_->shape(), solver_->conserved(), output_fields_);
   std::vector<PackField> fields;
   std::vector<std::string> names;
-  for (int f = 0; f < num_output_fields; ++f) {
-    if (f == 3 && mesh_->shape().dim < 3) continue;  // velocity_z is zero in 1D/2D runs
-    if (f == 2 && mesh_->shape().dim < 2) continue;
-    fields.push_back({output_field_names[f], output_fields_, f});
-    names.push_back(output_field_names[f]);
+  for (int f = 0; f < int(field_list_.size()); ++f) {
+    const std::string& name = field_list_[f].name;
+    if (name == "velocity_z" && mesh_->shape().dim < 3) continue;  // zero in 1D/2D runs
+    if (name == "velocity_y" && mesh_->shape().dim < 2) continue;
+    fields.push_back({name, output_fields_, f});
+    names.push_back(name);
   }
   const std::string h5 = numbered("fields", clock_.field_index, ".h5");
   write_patch_file(path(h5), *mesh_, fields, {{"time", clock_.time}, {"step", double(clock_.step)}});
@@ -95,11 +106,15 @@ void Simulation::write_fields() {
 void Simulation::write_history_row(double dt) {
   ConservedTotals local = conserved_totals(mesh_->shape(), solver_->conserved(), mesh_->cell_volume()), total{};
   MPI_Reduce(local.data(), total.data(), int(total.size()), MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
+  const ReactionTotals r = reaction_totals(config_.material, mesh_->shape(), solver_->conserved(), mesh_->cell_volume());
+  double final_gas = 0, max_T = 0;
+  MPI_Reduce(&r.final_gas_mass, &final_gas, 1, MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
+  MPI_Reduce(&r.max_temperature, &max_T, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
   if (!is_root()) return;
   auto& out = history_->row();
   out << clock_.step << "," << clock_.time << "," << dt;
   for (double v : total) out << "," << v;
-  out << "\n";
+  out << "," << final_gas << "," << max_T << "\n";
   history_->flush();
 }
 
@@ -131,10 +146,11 @@ RunSummary Simulation::run() {
          << mesh_->shape().n[0] << "x" << mesh_->shape().n[1] << "x" << mesh_->shape().n[2] << ", " << mpi_size()
          << " rank(s), " << ExecSpace::name() << " with concurrency " << ExecSpace().concurrency()
          << (restart ? ", restarted at step " + std::to_string(clock_.step) : std::string()) << std::endl;
+  if (is_root() && !config_.material_summary.empty()) log_ << "pbxshock: " << config_.material_summary << std::endl;
   if (!restart) {
     write_fields();
     write_history_row(0.0);
-    probes_->sample(0, 0.0, config_.eos, solver_->conserved());
+    probes_->sample(0, 0.0, solver_->conserved());
   }
   const double start = wall_clock();
   progress_last_wall_ = start;
@@ -155,6 +171,12 @@ RunSummary Simulation::run() {
     }
     try {
       dt = solver_->stable_dt();
+      double target = tc.end_time;
+      if (clock_.next_field_time < target) target = clock_.next_field_time;
+      const bool lands = clock_.time + dt >= target;
+      if (lands) dt = target - clock_.time;
+      solver_->step(dt);
+      clock_.time = lands ? target : clock_.time + dt;
     } catch (const CollectiveRunError& e) {
       // Keep the evidence: the failing state goes out as one more field dump.
       const long index = clock_.field_index;
@@ -162,17 +184,11 @@ RunSummary Simulation::run() {
       throw CollectiveRunError(std::string(e.what()) + " at step " + std::to_string(clock_.step) + ", t = " +
                                std::to_string(clock_.time) + " s; that state is in " + path(numbered("fields", index, ".xmf")));
     }
-    double target = tc.end_time;
-    if (clock_.next_field_time < target) target = clock_.next_field_time;
-    const bool lands = clock_.time + dt >= target;
-    if (lands) dt = target - clock_.time;
-    solver_->step(dt);
-    clock_.time = lands ? target : clock_.time + dt;
     ++clock_.step;
     fields_current = false;
     if (clock_.time >= clock_.next_field_time && clock_.time < tc.end_time) { write_fields(); fields_current = true; }
     if (clock_.step % oc.history_every == 0) write_history_row(dt);
-    probes_->sample(clock_.step, clock_.time, config_.eos, solver_->conserved());
+    probes_->sample(clock_.step, clock_.time, solver_->conserved());
     if (oc.checkpoint_every > 0 && clock_.step % oc.checkpoint_every == 0)
       write_checkpoint_now(numbered("checkpoint", clock_.step, ".h5"));
     if (clock_.step % oc.progress_every == 0) progress_line(dt, wall_clock());

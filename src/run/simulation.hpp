@@ -9,6 +9,7 @@
 #include "io/checkpoint.hpp"
 #include "io/csv_series.hpp"
 #include "io/line_probes.hpp"
+#include "output/derived_fields.hpp"
 #include "run/run_config.hpp"
 #include "solver/hydro_solver.hpp"
 
@@ -33,6 +34,9 @@ class Simulation {
   Mesh& mesh() { return *mesh_; }
   // Output fields (patch, field, k, j, i) of this rank's patches, on the host.
   Kokkos::View<Real*****, Layout, Kokkos::HostSpace> host_output_fields();
+  // The names of those fields, in order; field_index("pressure") finds one (-1 if absent).
+  const std::vector<OutputField>& output_field_list() const { return field_list_; }
+  int field_index(const std::string& name) const;
 
  private:
   void write_fields();
@@ -46,6 +50,7 @@ class Simulation {
   std::ostream& log_;
   std::unique_ptr<Mesh> mesh_;
   std::unique_ptr<HydroSolver> solver_;
+  std::vector<OutputField> field_list_;
   Pack5 output_fields_;
   RunClock clock_;
   std::unique_ptr<CsvSeries> history_;

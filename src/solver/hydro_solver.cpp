@@ -1,5 +1,6 @@
-// Orchestration of one TVD-RK3 step. Every stage: fill ghosts (MPI + ghost map), add the flux
-// divergence of each direction in use, combine with the step's initial state.
+// Orchestration of one step. Every RK stage: fill ghosts (MPI + ghost map), add the flux
+// divergence of each direction in use, the stress sources and conduction, combine with the
+// step's initial state, and apply the stress constraints (plane strain, radial return, melt).
 #include "solver/hydro_solver.hpp"
 
 #include <mpi.h>
@@ -7,52 +8,131 @@
 #include <cmath>
 #include <sstream>
 
+#include "chemistry/chemistry_step.hpp"
 #include "core/error.hpp"
 #include "core/mpi_broadcast.hpp"
 #include "core/variables.hpp"
-#include "flux/euler_flux.hpp"
+#include "flux/material_flux.hpp"
 #include "mesh/halo_plan.hpp"
 #include "reduce/cfl.hpp"
+#include "stress/stress_rate.hpp"
+#include "stress/stress_update.hpp"
+#include "thermal/conduction.hpp"
 #include "update/rk3_stage.hpp"
 
 namespace pbxshock {
 
-HydroSolver::HydroSolver(Mesh& mesh, const EosParams& eos, const SchemeParams& scheme, double cfl)
-    : mesh_(mesh), eos_(eos), scheme_(scheme), cfl_(cfl) {
-  const int np = mesh.num_local();
+namespace {
+bool needs_temperature(const MaterialModel& m) { return m.conduction || m.strength.melt.enabled; }
+
+// The lowest rank whose `text` is non-empty sends it to all; "" when no rank has one.
+std::string first_rank_text(std::string text, int* root_out) {
+  int rank, nranks;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  int mine = text.empty() ? nranks : rank, root = nranks;
+  MPI_Allreduce(&mine, &root, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  *root_out = root == nranks ? -1 : root;
+  if (root == nranks) return "";
+  broadcast_string(text, root);
+  return text + (nranks > 1 ? " (found on rank " + std::to_string(root) + ")" : std::string());
+}
+}  // namespace
+
+HydroSolver::HydroSolver(Mesh& mesh, const MaterialModel& material, const SchemeParams& scheme, double cfl, double max_dt)
+    : mesh_(mesh), material_(material), scheme_(scheme), cfl_(cfl), max_dt_(max_dt) {
+  const int np = mesh.num_local(), nvar = material.vars.nvar;
   const auto& s = mesh.shape();
-  state_ = allocate_state(np, 1, cons::count, s);
+  state_ = allocate_state(np, 1, nvar, s);
   const auto noinit = [](const char* n) { return Kokkos::ViewAllocateWithoutInitializing(n); };
-  u0_ = Pack5(noinit("rk3_u0"), np, cons::count, s.total(2), s.total(1), s.total(0));
+  u0_ = Pack5(noinit("rk3_u0"), np, nvar, s.total(2), s.total(1), s.total(0));
   du_ = Pack5("rk3_du",  // zeroed: rk3_combine streams over its ghosts too
-               np, cons::count, s.total(2), s.total(1), s.total(0));
+              np, nvar, s.total(2), s.total(1), s.total(0));
+  if (needs_temperature(material)) temperature_ = Pack4("cell_temperature", np, s.total(2), s.total(1), s.total(0));
 }
 
 void HydroSolver::fill_ghosts(const Pack5& u) { exchange_halos(mesh_.halo(), u); }
 
 double HydroSolver::stable_dt() {
-  double local = max_signal_rate(eos_, mesh_.shape(), conserved(), mesh_.dx()), rate = 0;
+  double local = max_signal_rate(material_, mesh_.shape(), conserved(), mesh_.dx()), rate = 0;
   MPI_Allreduce(&local, &rate, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   if (rate >= bad_state_rate) report_bad_state();
   if (!(rate > 0)) throw RunError("stable_dt: the state has no signal speed (zero sound speed everywhere)");
-  return cfl_ / rate;
+  double dt = cfl_ / rate;
+  // Explicit Maxwell relaxation: dt <= tau keeps -S/tau well inside RK3's stability interval.
+  for (int b = 0; b < material_.strength.n_branches; ++b)
+    if (material_.strength.inv_tau[b] > 0) dt = std::min(dt, 1.0 / material_.strength.inv_tau[b]);
+  if (max_dt_ > 0) dt = std::min(dt, max_dt_);
+  return dt;
 }
 
 void HydroSolver::compute_rate(const Pack5& u) {
   const auto& s = mesh_.shape();
   fill_ghosts(u);
-  add_flux_divergence<0>(eos_, scheme_, s, u, mesh_.dx(), du_, false);
-  if (s.dim > 1) add_flux_divergence<1>(eos_, scheme_, s, u, mesh_.dx(), du_, true);
-  if (s.dim > 2) add_flux_divergence<2>(eos_, scheme_, s, u, mesh_.dx(), du_, true);
+  add_flux_divergence<0>(material_, scheme_, s, u, mesh_.dx(), du_, false);
+  if (s.dim > 1) add_flux_divergence<1>(material_, scheme_, s, u, mesh_.dx(), du_, true);
+  if (s.dim > 2) add_flux_divergence<2>(material_, scheme_, s, u, mesh_.dx(), du_, true);
+  if (needs_temperature(material_)) compute_temperature(material_, s, u, temperature_);
+  add_stress_rate(material_, s, u, temperature_, mesh_.dx(), du_);
+  add_conduction(material_, s, u, temperature_, mesh_.dx(), du_);
 }
 
 void HydroSolver::step(double dt) {
   const Pack5 u = conserved();
+  chemistry_substeps_ = 0;
+  react(0.5 * dt);
   Kokkos::deep_copy(u0_, u);
   for (int stage = 0; stage < 3; ++stage) {
     compute_rate(u);
     rk3_combine(rk3_stage_weights[stage], dt, u0_, du_, u);
+    apply_stress_constraints(material_, mesh_.shape(), u);
   }
+  react(0.5 * dt);
+}
+
+void HydroSolver::react(double dt) {
+  if (!material_.reactive) return;
+  const ChemistryStepReport r = pbxshock::react(material_, mesh_.shape(), conserved(), dt);
+  long failed = r.failed_cells, any = 0;
+  MPI_Allreduce(&failed, &any, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+  chemistry_substeps_ = std::max(chemistry_substeps_, r.most_substeps);
+  if (any > 0) report_chemistry_failure(r, dt);
+}
+
+void HydroSolver::report_chemistry_failure(const ChemistryStepReport& r, double dt) {
+  // The failed cell was left as it was before the half step: integrate it again on the host
+  // (the same function) to say how far it got.
+  std::ostringstream msg;
+  if (r.first_failed >= 0) {
+    const Pack5 u = conserved();
+    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
+    const long nk = long(h.extent(2)), nj = long(h.extent(3)), ni = long(h.extent(4));
+    long f = r.first_failed;
+    const int i = int(f % ni); f /= ni;
+    const int j = int(f % nj); f /= nj;
+    const int k = int(f % nk); f /= nk;
+    const int p = int(f);
+    Real q[max_flux_variables];
+    for (int v = 0; v < material_.vars.nvar; ++v) q[v] = h(p, v, k, j, i);
+    const Primitive w = primitive_from_conserved(material_, q);
+    Real Y[tarver_species];
+    cell_mass_fractions(material_.vars, q, Y);
+    const double T = material_temperature(material_, w.rho, w.e, Y);
+    Real e_th = w.e - eos_cold_energy(material_.eos, w.rho);
+    Real Yr[tarver_species] = {Y[0], Y[1], Y[2], Y[3]};
+    const ChemistryResult res = integrate_chemistry(material_.tarver, material_.thermal, material_.chemistry, Yr, e_th, dt);
+    const auto& s = mesh_.shape();
+    const auto& g = mesh_.geometry(p);
+    msg << "chemistry did not converge in patch " << mesh_.local_gids()[p] << " cell (" << i - s.ng[0] << ","
+        << j - s.ng[1] << "," << k - s.ng[2] << ") at x=(" << g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0] << ", "
+        << g.x0[1] + (j - s.ng[1] + 0.5) * g.dx[1] << ") m: " << res.substeps + res.rejected << " RKF45 substeps (limit "
+        << material_.chemistry.max_substeps << ") reached " << res.t_reached << " s of a " << dt
+        << " s half step; state before it: T " << T << " K, density " << w.rho << " kg/m3, Y = (" << Y[0] << ", " << Y[1]
+        << ", " << Y[2] << ", " << Y[3] << ")";
+  }
+  int root;
+  const std::string text = first_rank_text(msg.str(), &root);
+  throw CollectiveRunError(text.empty() ? "chemistry did not converge" : text);
 }
 
 void HydroSolver::report_bad_state() {
@@ -65,9 +145,9 @@ void HydroSolver::report_bad_state() {
     for (int k = s.begin(2); k < s.end(2) && msg.str().empty(); ++k)
       for (int j = s.begin(1); j < s.end(1) && msg.str().empty(); ++j)
         for (int i = s.begin(0); i < s.end(0); ++i) {
-          Real q[cons::count];
-          for (int v = 0; v < cons::count; ++v) q[v] = h(p, v, k, j, i);
-          const Primitive w = primitive_from_conserved(eos_, q);  // the kernels' own formula
+          Real q[max_flux_variables];
+          for (int v = 0; v < material_.vars.nvar; ++v) q[v] = h(p, v, k, j, i);
+          const Primitive w = primitive_from_conserved(material_, q);  // the kernels' own formula
           if (admissible(w, q[cons::energy])) continue;
           const double rho = w.rho, pr = w.p, c2 = w.c2;
           const auto& g = mesh_.geometry(p);
@@ -79,16 +159,11 @@ void HydroSolver::report_bad_state() {
         }
   // Every rank is here (the check was an Allreduce): the lowest rank that found a bad cell
   // tells the others, and all throw the same error.
-  int rank, nranks;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
-  int mine = msg.str().empty() ? nranks : rank, root = nranks;
-  MPI_Allreduce(&mine, &root, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-  std::string text = msg.str();
-  if (root == nranks)  // the kernel flagged a rate the host scan does not reproduce
+  int root;
+  const std::string text = first_rank_text(msg.str(), &root);
+  if (root < 0)  // the kernel flagged a rate the host scan does not reproduce
     throw CollectiveRunError("non-physical state found by the time-step check (signal speed beyond 1e300 1/s)");
-  broadcast_string(text, root);
-  throw CollectiveRunError(text + (nranks > 1 ? " (found on rank " + std::to_string(root) + ")" : std::string()));
+  throw CollectiveRunError(text);
 }
 
 }  // namespace pbxshock

@@ -1,38 +1,49 @@
-// The single-material ENO3 / TVD-RK3 hydro solver on one rank's patches: ghost fill, flux
-// divergence per direction, stage combination, and the global stable time step.
+// The single-material ENO3 / TVD-RK3 solver on one rank's patches, for any MaterialModel:
+// ghost fill, flux divergence per direction, stress sources and conduction, stage combination
+// with the stress constraints, the Strang-split chemistry around the transport step, and the
+// global stable time step.
 #pragma once
-#include "eos/eos.hpp"
 #include "flux/split_flux_divergence.hpp"
+#include "material/material.hpp"
 #include "mesh/mesh.hpp"
 #include "solver/state_packs.hpp"
 
 namespace pbxshock {
 
+struct ChemistryStepReport;
+
 class HydroSolver {
  public:
-  HydroSolver(Mesh& mesh, const EosParams& eos, const SchemeParams& scheme, double cfl);
+  HydroSolver(Mesh& mesh, const MaterialModel& material, const SchemeParams& scheme, double cfl, double max_dt = 0);
 
   // Largest stable dt over all ranks (collective). Throws RunError naming the first bad cell
   // when the state has left the EOS's domain (negative density, imaginary sound speed, NaN).
   double stable_dt();
-  // One TVD-RK3 step of size dt.
+  // One step of size dt: chemistry dt/2, TVD-RK3 transport dt, chemistry dt/2 (Strang).
+  // Throws CollectiveRunError naming a cell whose chemistry did not converge.
   void step(double dt);
 
   Pack5 conserved() const { return state_.material[0]; }
   const StatePacks& state() const { return state_; }
-  const EosParams& eos() const { return eos_; }
+  const MaterialModel& material() const { return material_; }
   Mesh& mesh() { return mesh_; }
   void fill_ghosts(const Pack5& u);
+  // Largest RKF45 substep count of any cell in the last step (0 without chemistry).
+  int chemistry_substeps() const { return chemistry_substeps_; }
 
  private:
   void compute_rate(const Pack5& u);
+  void react(double dt);
   [[noreturn]] void report_bad_state();
+  [[noreturn]] void report_chemistry_failure(const ChemistryStepReport& r, double dt);
   Mesh& mesh_;
-  EosParams eos_;
+  MaterialModel material_;
   SchemeParams scheme_;
-  double cfl_;
+  double cfl_, max_dt_;
   StatePacks state_;
   Pack5 u0_, du_;
+  Pack4 temperature_;  // cell temperatures for conduction and the melt switch
+  int chemistry_substeps_ = 0;
 };
 
 }  // namespace pbxshock

@@ -1,0 +1,75 @@
+// Kernel of the chemistry sub-step.
+#include "chemistry/chemistry_step.hpp"
+
+#include "core/par_for.hpp"
+
+namespace pbxshock {
+
+namespace detail {
+struct ChemistryTally {
+  long failed, first;
+  int most;
+  KOKKOS_INLINE_FUNCTION ChemistryTally() : failed(0), first(-1), most(0) {}
+  KOKKOS_INLINE_FUNCTION void add(const ChemistryTally& o) {
+    failed += o.failed;
+    if (o.first >= 0 && (first < 0 || o.first < first)) first = o.first;
+    if (o.most > most) most = o.most;
+  }
+  KOKKOS_INLINE_FUNCTION ChemistryTally& operator+=(const ChemistryTally& o) { add(o); return *this; }
+  KOKKOS_INLINE_FUNCTION void operator+=(const volatile ChemistryTally& o) volatile {
+    failed += o.failed;
+    if (o.first >= 0 && (first < 0 || o.first < first)) first = o.first;
+    if (o.most > most) most = o.most;
+  }
+};
+}  // namespace detail
+}  // namespace pbxshock
+
+namespace Kokkos {
+template <>
+struct reduction_identity<pbxshock::detail::ChemistryTally> {
+  KOKKOS_FORCEINLINE_FUNCTION static pbxshock::detail::ChemistryTally sum() { return pbxshock::detail::ChemistryTally(); }
+};
+}  // namespace Kokkos
+
+namespace pbxshock {
+
+ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const Pack5& u, Real dt) {
+  ChemistryStepReport rep;
+  if (!m.reactive || dt <= 0) return rep;
+  const VarLayout v = m.vars;
+  const long nk = long(u.extent(2)), nj = long(u.extent(3)), ni = long(u.extent(4));
+  using detail::ChemistryTally;
+  ChemistryTally total;
+  par_reduce(
+      "chemistry", interior_box(int(u.extent(0)), shape),
+      KOKKOS_LAMBDA(int p, int k, int j, int i, ChemistryTally& t) {
+        const Real rho = u(p, cons::density, k, j, i);
+        Real kinetic = 0;
+        for (int a = 0; a < 3; ++a) kinetic += 0.5 * u(p, cons::momentum(a), k, j, i) * u(p, cons::momentum(a), k, j, i) / rho;
+        const Real e = (u(p, cons::energy, k, j, i) - kinetic) / rho;
+        const Real e_cold = eos_cold_energy(m.eos, rho);
+        Real Y[tarver_species];
+        for (int s = 0; s < tarver_species; ++s) Y[s] = u(p, v.species0 + s, k, j, i) / rho;
+        Real e_th = e - e_cold;
+        const Real e_th0 = e_th;
+        const ChemistryResult r = integrate_chemistry(m.tarver, m.thermal, m.chemistry, Y, e_th, dt);
+        const int used = r.substeps + r.rejected;
+        if (used > t.most) t.most = used;
+        if (!r.ok) {
+          t.failed += 1;
+          const long flat = ((long(p) * nk + k) * nj + j) * ni + i;
+          if (t.first < 0 || flat < t.first) t.first = flat;
+          return;
+        }
+        for (int s = 0; s < tarver_species; ++s) u(p, v.species0 + s, k, j, i) = rho * Y[s];
+        u(p, cons::energy, k, j, i) += rho * (e_th - e_th0);
+      },
+      Kokkos::Sum<ChemistryTally>(total));
+  rep.failed_cells = total.failed;
+  rep.first_failed = total.first;
+  rep.most_substeps = total.most;
+  return rep;
+}
+
+}  // namespace pbxshock

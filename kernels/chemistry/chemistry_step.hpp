@@ -1,0 +1,19 @@
+// The chemistry sub-step of the Strang splitting (SPEC §3): every interior cell of a reactive
+// material integrates its Tarver system over dt at fixed density, then rho Y_i and rho E take
+// the new values (rho e += rho (e_th,new - e_th,old): the heat of reaction). A cell whose
+// integration fails is left unchanged and counted; the caller reports the first one.
+#pragma once
+#include "core/patch_shape.hpp"
+#include "material/material.hpp"
+
+namespace pbxshock {
+
+struct ChemistryStepReport {
+  long failed_cells = 0;
+  long first_failed = -1;  // flat (patch, k, j, i) index of one failed cell, -1 if none
+  int most_substeps = 0;   // largest accepted + rejected substep count of any cell
+};
+
+ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const Pack5& u, Real dt);
+
+}  // namespace pbxshock

@@ -1,0 +1,109 @@
+// One cell's chemistry over a time interval at fixed density: the embedded Runge-Kutta-
+// Fehlberg 4(5) pair (Fehlberg, NASA TR R-315, 1969; Hairer, Norsett & Wanner, "Solving ODEs
+// I", Table II.5.1) on y = (Y1..Y4, e_th). The step is accepted when the embedded error is
+// within atol_Y on every mass fraction and within rtol_T of T on the temperature (the energy
+// error divided by c_p,mix); the next step is 0.9 (1/err)^(1/5) times larger, between 0.2x
+// and 5x. The 4th-order solution is propagated. The substep count is bounded: a cell that
+// needs more, or whose step falls below 1e-12 of the interval, returns ok = false with its
+// state at the failure so the caller can report it.
+#pragma once
+#include "chemistry/tarver.hpp"
+#include "thermal/thermal_model.hpp"
+
+namespace pbxshock {
+
+struct ChemistryControl {
+  Real atol_Y = 1e-6;
+  Real rtol_T = 1e-5;
+  int max_substeps = 20000;
+};
+
+struct ChemistryResult {
+  bool ok = true;
+  int substeps = 0;  // accepted
+  int rejected = 0;
+  Real t_reached = 0;
+};
+
+namespace rkf45_detail {
+KOKKOS_INLINE_FUNCTION void rhs(const TarverParams& c, const ThermalParams& th, const Real* y, Real* f) {
+  const Real T = temperature_from_energy(th, y, y[tarver_species]);
+  const TarverRates r = tarver_rates(c, y, T);
+  for (int s = 0; s < tarver_species; ++s) f[s] = r.dY[s];
+  f[tarver_species] = r.heat;
+}
+}  // namespace rkf45_detail
+
+// Y (4) and e_th are advanced in place over dt.
+KOKKOS_INLINE_FUNCTION ChemistryResult integrate_chemistry(const TarverParams& c, const ThermalParams& th,
+                                                           const ChemistryControl& ctl, Real* Y, Real& e_th,
+                                                           Real dt) {
+  constexpr int n = tarver_species + 1;
+  // Fehlberg's tableau.
+  constexpr Real a21 = 1.0 / 4;
+  constexpr Real a31 = 3.0 / 32, a32 = 9.0 / 32;
+  constexpr Real a41 = 1932.0 / 2197, a42 = -7200.0 / 2197, a43 = 7296.0 / 2197;
+  constexpr Real a51 = 439.0 / 216, a52 = -8.0, a53 = 3680.0 / 513, a54 = -845.0 / 4104;
+  constexpr Real a61 = -8.0 / 27, a62 = 2.0, a63 = -3544.0 / 2565, a64 = 1859.0 / 4104, a65 = -11.0 / 40;
+  constexpr Real b1 = 25.0 / 216, b3 = 1408.0 / 2565, b4 = 2197.0 / 4104, b5 = -1.0 / 5;          // 4th order
+  constexpr Real d1 = 16.0 / 135, d3 = 6656.0 / 12825, d4 = 28561.0 / 56430, d5 = -9.0 / 50, d6 = 2.0 / 55;  // 5th
+  ChemistryResult res;
+  Real y[n];
+  for (int s = 0; s < tarver_species; ++s) y[s] = Y[s];
+  y[tarver_species] = e_th;
+  Real t = 0, h = dt;
+  while (t < dt) {
+    if (res.substeps + res.rejected >= ctl.max_substeps || h < 1e-12 * dt) {
+      res.ok = false;
+      break;
+    }
+    if (t + h > dt) h = dt - t;
+    Real k1[n], k2[n], k3[n], k4[n], k5[n], k6[n], z[n];
+    rkf45_detail::rhs(c, th, y, k1);
+    for (int m = 0; m < n; ++m) z[m] = y[m] + h * a21 * k1[m];
+    rkf45_detail::rhs(c, th, z, k2);
+    for (int m = 0; m < n; ++m) z[m] = y[m] + h * (a31 * k1[m] + a32 * k2[m]);
+    rkf45_detail::rhs(c, th, z, k3);
+    for (int m = 0; m < n; ++m) z[m] = y[m] + h * (a41 * k1[m] + a42 * k2[m] + a43 * k3[m]);
+    rkf45_detail::rhs(c, th, z, k4);
+    for (int m = 0; m < n; ++m) z[m] = y[m] + h * (a51 * k1[m] + a52 * k2[m] + a53 * k3[m] + a54 * k4[m]);
+    rkf45_detail::rhs(c, th, z, k5);
+    for (int m = 0; m < n; ++m) z[m] = y[m] + h * (a61 * k1[m] + a62 * k2[m] + a63 * k3[m] + a64 * k4[m] + a65 * k5[m]);
+    rkf45_detail::rhs(c, th, z, k6);
+    Real y4[n], err = 0;
+    for (int m = 0; m < n; ++m) {
+      y4[m] = y[m] + h * (b1 * k1[m] + b3 * k3[m] + b4 * k4[m] + b5 * k5[m]);
+      const Real y5 = y[m] + h * (d1 * k1[m] + d3 * k3[m] + d4 * k4[m] + d5 * k5[m] + d6 * k6[m]);
+      Real scaled;
+      if (m < tarver_species) {
+        scaled = math::fabs(y5 - y4[m]) / ctl.atol_Y;
+      } else {
+        const Real T = temperature_from_energy(th, y4, y4[m]);
+        const Real cp = mixture_heat_capacity(th, y4, T);
+        scaled = math::fabs(y5 - y4[m]) / (cp * ctl.rtol_T * T);
+      }
+      // NaN must count as failure: written so that NaN makes err NaN, caught below.
+      err = scaled > err || scaled != scaled ? scaled : err;
+    }
+    if (err != err) {
+      h *= 0.2;
+      ++res.rejected;
+      continue;
+    }
+    if (err <= 1.0) {
+      t += h;
+      for (int m = 0; m < n; ++m) y[m] = y4[m];
+      ++res.substeps;
+    } else {
+      ++res.rejected;
+    }
+    const Real grow = err > 0 ? 0.9 * math::pow(err, -0.2) : 5.0;
+    h *= grow < 0.2 ? 0.2 : (grow > 5.0 ? 5.0 : grow);
+  }
+  for (int s = 0; s < tarver_species; ++s) Y[s] = y[s];
+  e_th = y[tarver_species];
+  res.t_reached = t;
+  return res;
+}
+
+}  // namespace pbxshock

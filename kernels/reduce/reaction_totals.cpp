@@ -1,0 +1,25 @@
+// Kernels of the reaction diagnostics: a sum and a max, in two reductions.
+#include "reduce/reaction_totals.hpp"
+
+#include "thermal/conduction.hpp"
+
+namespace pbxshock {
+
+ReactionTotals reaction_totals(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const RealView1& cell_volume) {
+  ReactionTotals t;
+  const IndexBox box = interior_box(int(u.extent(0)), shape);
+  if (m.vars.has_species()) {
+    const int y4 = m.vars.species0 + 3;
+    par_reduce(
+        "final_gas_mass", box,
+        KOKKOS_LAMBDA(int p, int k, int j, int i, Real& s) { s += u(p, y4, k, j, i) * cell_volume(p); },
+        Kokkos::Sum<Real>(t.final_gas_mass));
+  }
+  par_reduce(
+      "max_temperature", box,
+      KOKKOS_LAMBDA(int p, int k, int j, int i, Real& r) { r = math::fmax(r, pack_cell_temperature(m, u, p, k, j, i)); },
+      Kokkos::Max<Real>(t.max_temperature));
+  return t;
+}
+
+}  // namespace pbxshock

@@ -1,0 +1,90 @@
+// Kernel of the stress sources and the viscous stress divergence. The viscous flux is the
+// central difference of cell-centred stresses (2 dx wide): conservative, second order, and
+// only computed where the model has a viscosity.
+#include "stress/stress_rate.hpp"
+
+#include "core/par_for.hpp"
+#include "flux/material_flux.hpp"
+#include "stress/velocity_gradient.hpp"
+
+namespace pbxshock {
+
+namespace {
+
+KOKKOS_INLINE_FUNCTION void strain_rates(const Real L[3][3], Real D[3][3], Real W[3][3]) {
+  const Real trace = (L[0][0] + L[1][1] + L[2][2]) / 3.0;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      D[a][b] = 0.5 * (L[a][b] + L[b][a]) - (a == b ? trace : 0.0);  // deviatoric
+      W[a][b] = 0.5 * (L[a][b] - L[b][a]);
+    }
+}
+
+KOKKOS_INLINE_FUNCTION Real cell_pressure(const MaterialModel& m, const Pack5& u, int p, int k, int j, int i) {
+  const Real rho = u(p, cons::density, k, j, i);
+  Real kinetic = 0;
+  for (int a = 0; a < 3; ++a) kinetic += 0.5 * u(p, cons::momentum(a), k, j, i) * u(p, cons::momentum(a), k, j, i) / rho;
+  return eos_pressure(m.eos, rho, (u(p, cons::energy, k, j, i) - kinetic) / rho);
+}
+
+// Viscous stress 2 eta D^d of a cell, row `row` (the components acting on faces normal to row).
+KOKKOS_INLINE_FUNCTION void viscous_row(const MaterialModel& m, const Pack5& u, const Pack4& T, int p, int k, int j, int i,
+                                        int dim, const Real* h, int row, Real* s) {
+  Real L[3][3], D[3][3], W[3][3];
+  velocity_gradient(u, p, k, j, i, dim, h, L);
+  strain_rates(L, D, W);
+  const Real Tc = m.strength.melt.enabled ? T(p, k, j, i) : 0.0;
+  const Real eta = cell_viscosity(m, Tc, m.strength.melt.enabled ? cell_pressure(m, u, p, k, j, i) : 0.0);
+  for (int a = 0; a < 3; ++a) s[a] = 2.0 * eta * D[a][row];
+}
+
+}  // namespace
+
+void add_stress_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const Pack4& temperature,
+                     const RealView2& dx, const Pack5& du) {
+  const VarLayout v = m.vars;
+  const bool viscous = has_viscous_stress(m);
+  if (v.n_branches == 0 && !viscous) return;
+  const int dim = shape.dim;
+  par_for("stress_rate", interior_box(int(u.extent(0)), shape), KOKKOS_LAMBDA(int p, int k, int j, int i) {
+    const Real h[3] = {dx(p, 0), dx(p, 1), dx(p, 2)};
+    Real L[3][3], D[3][3], W[3][3];
+    velocity_gradient(u, p, k, j, i, dim, h, L);
+    strain_rates(L, D, W);
+    const Real rho = u(p, cons::density, k, j, i);
+    const bool melted = m.strength.melt.enabled && is_melted(m, temperature(p, k, j, i), cell_pressure(m, u, p, k, j, i));
+    for (int b = 0; b < v.n_branches; ++b) {
+      Real S[3][3];
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) {
+          const int n = stress_component(a, c);
+          S[a][c] = n < v.n_stress ? u(p, v.stress(b, n), k, j, i) / rho : 0.0;
+        }
+      const Real G = melted ? 0.0 : m.strength.G[b], relax = m.strength.inv_tau[b];
+      for (int n = 0; n < v.n_stress; ++n) {
+        // Component n = (a, c): xx, yy, zz, xy, xz, yz.
+        const int a = n < 3 ? n : (n == 5 ? 1 : 0), c = n < 3 ? n : (n == 3 ? 1 : 2);
+        Real rotation = 0;  // (S W - W S)_ac
+        for (int q = 0; q < 3; ++q) rotation += S[a][q] * W[q][c] - W[a][q] * S[q][c];
+        du(p, v.stress(b, n), k, j, i) += rho * (2.0 * G * D[a][c] - rotation - S[a][c] * relax);
+      }
+    }
+    if (!viscous) return;
+    // d(rho u_a)/dt += d(2 eta D_ab)/dx_b ; d(rho E)/dt += d(2 eta D_ab u_a)/dx_b
+    for (int b = 0; b < dim; ++b) {
+      const int di = b == 0, dj = b == 1, dk = b == 2;
+      Real sp[3], sm[3];
+      viscous_row(m, u, temperature, p, k + dk, j + dj, i + di, dim, h, b, sp);
+      viscous_row(m, u, temperature, p, k - dk, j - dj, i - di, dim, h, b, sm);
+      const Real inv = 0.5 / h[b];
+      Real work = 0;
+      for (int a = 0; a < 3; ++a) {
+        du(p, cons::momentum(a), k, j, i) += (sp[a] - sm[a]) * inv;
+        work += sp[a] * cell_velocity(u, p, a, k + dk, j + dj, i + di) - sm[a] * cell_velocity(u, p, a, k - dk, j - dj, i - di);
+      }
+      du(p, cons::energy, k, j, i) += work * inv;
+    }
+  });
+}
+
+}  // namespace pbxshock

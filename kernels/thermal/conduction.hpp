@@ -1,0 +1,28 @@
+// Heat conduction, explicit (SPEC §3): the cell temperatures, and d(rho E)/dt += div(k grad T)
+// with face conductivities the harmonic mean of the two cells' k(T, Y) (so a face to a
+// non-conducting cell carries no heat).
+#pragma once
+#include "core/patch_shape.hpp"
+#include "material/material.hpp"
+
+namespace pbxshock {
+
+// T over the interior and one ghost layer in each used direction (ghosts must be filled).
+void compute_temperature(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const Pack4& T);
+
+void add_conduction(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const Pack4& T,
+                    const RealView2& dx, const Pack5& du);
+
+// Temperature of one cell of a pack: the one formula every kernel uses.
+KOKKOS_INLINE_FUNCTION Real pack_cell_temperature(const MaterialModel& m, const Pack5& u, int p, int k, int j, int i) {
+  const Real rho = u(p, cons::density, k, j, i);
+  Real kinetic = 0;
+  for (int a = 0; a < 3; ++a) kinetic += 0.5 * u(p, cons::momentum(a), k, j, i) * u(p, cons::momentum(a), k, j, i) / rho;
+  const Real e = (u(p, cons::energy, k, j, i) - kinetic) / rho;
+  Real Y[tarver_species] = {1, 0, 0, 0};
+  if (m.vars.has_species())
+    for (int s = 0; s < tarver_species; ++s) Y[s] = u(p, m.vars.species0 + s, k, j, i) / rho;
+  return material_temperature(m, rho, e, Y);
+}
+
+}  // namespace pbxshock

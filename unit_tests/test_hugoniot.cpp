@@ -1,0 +1,93 @@
+// Hugoniot verification (issue 3): a piston at Up = 500, 1500, 2500 m/s drives a planar shock
+// into HMX (Birch-Murnaghan Mie-Grueneisen) and into Estane (Us-Up Mie-Grueneisen), from the
+// shipped decks inputs/verification/hugoniot_*.xml. The shock speed, post-shock pressure and
+// density must lie within 0.5 % of the Rankine-Hugoniot state of the same EOS, solved here:
+//   rho0 Us = rho1 (Us - Up),  p1 = p0 + rho0 Us Up,  e1 = e0 + (p1 + p0)(V0 - V1)/2
+// (Zel'dovich & Raizer, ch. I §15), by bisection on eta = 1 - rho0/rho1 for p(rho1, e1) = p1.
+// The shock speed comes from the front positions at t/2 and t, which cancels the start-up
+// offset of the front.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "run_helpers.hpp"
+
+using namespace pbxshock;
+
+namespace {
+
+struct ShockState {
+  double rho, p, us;
+};
+
+ShockState rankine_hugoniot(const EosParams& eos, double rho0, double p0, double up) {
+  const double e0 = eos_internal_energy(eos, rho0, p0);
+  auto residual = [&](double eta, ShockState& s) {
+    s.us = up / eta;
+    s.rho = rho0 / (1 - eta);
+    s.p = p0 + rho0 * s.us * up;
+    const double e1 = e0 + 0.5 * (s.p + p0) * eta / rho0;
+    return eos_pressure(eos, s.rho, e1) - s.p;
+  };
+  double lo = 1e-6, hi = 0.6;  // EOS pressure exceeds the RH pressure at strong compression
+  ShockState s{};
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (residual(mid, s) > 0 ? hi : lo) = mid;
+  }
+  residual(0.5 * (lo + hi), s);
+  return s;
+}
+
+struct HugoniotCase {
+  const char* deck;
+  double up;
+};
+
+class Hugoniot : public ::testing::TestWithParam<HugoniotCase> {};
+
+}  // namespace
+
+TEST_P(Hugoniot, ShockMatchesRankineHugoniot) {
+  const auto c = GetParam();
+  auto deck = testing_helpers::shipped_deck(std::string("inputs/verification/") + c.deck);
+  const double rho0 = deck.sublist("Initial Condition").sublist("Uniform").get<double>("density");
+  Teuchos::ParameterList defaulted;
+  const EosParams eos = read_run_config(deck, &defaulted).material.eos;
+  const ShockState rh = rankine_hugoniot(eos, rho0, 0.0, c.up);
+  const double length = deck.sublist("Mesh").get<double>("x_max");
+  const double t = 0.75 * length / rh.us;  // the front ends at 3/4 of the domain
+  deck.sublist("Boundary").set("piston_speed", c.up);
+  std::ostringstream log;
+  double front[2];
+  std::unique_ptr<Simulation> sim;
+  for (int n = 0; n < 2; ++n) {
+    const double tn = n == 0 ? 0.5 * t : t;
+    deck.sublist("Time").set("end_time", tn);
+    deck.sublist("Output").set("directory", std::string("hugoniot_") + c.deck + "_" + std::to_string(int(c.up)) + "_" + std::to_string(n));
+    sim = testing_helpers::run_deck_list(deck, log);
+    front[n] = testing_helpers::front_position(*sim, "density", 0.5 * (rho0 + rh.rho), true);
+  }
+  const double us = (front[1] - front[0]) / (0.5 * t);
+  // The plateau: behind the front by 10 % of its travel, ahead of the material that entered
+  // through the piston (x < Up t, which carries the piston's start-up layer).
+  const double a = std::max(1.15 * c.up * t, 0.3 * front[1]), b = 0.9 * front[1];
+  const double p1 = testing_helpers::mean_over(*sim, "pressure", a, b);
+  const double rho1 = testing_helpers::mean_over(*sim, "density", a, b);
+  std::cout << c.deck << " Up " << c.up << ": Us " << us << " (RH " << rh.us << "), p " << p1 << " (RH " << rh.p
+            << "), rho " << rho1 << " (RH " << rh.rho << ")" << std::endl;
+  EXPECT_NEAR(us / rh.us, 1.0, 5e-3);
+  EXPECT_NEAR(p1 / rh.p, 1.0, 5e-3);
+  EXPECT_NEAR(rho1 / rh.rho, 1.0, 5e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Materials, Hugoniot,
+                         ::testing::Values(HugoniotCase{"hugoniot_hmx.xml", 500}, HugoniotCase{"hugoniot_hmx.xml", 1500},
+                                           HugoniotCase{"hugoniot_hmx.xml", 2500}, HugoniotCase{"hugoniot_estane.xml", 500},
+                                           HugoniotCase{"hugoniot_estane.xml", 1500},
+                                           HugoniotCase{"hugoniot_estane.xml", 2500}),
+                         [](const auto& info) {
+                           return std::string(info.param.deck[9] == 'h' ? "Hmx" : "Estane") + "Up" +
+                                  std::to_string(int(info.param.up));
+                         });
