@@ -6,6 +6,14 @@
 // and 5x. The 4th-order solution is propagated. The substep count is bounded: a cell that
 // needs more, or whose step falls below 1e-12 of the interval, returns ok = false with its
 // state at the failure so the caller can report it.
+//
+// Burn-out of first-order species. Reactions 1 and 2 are first order with rate constants that
+// reach 1e18 1/s in hot products: an explicit method would need steps of 1e-18 s to integrate a
+// species that is already gone. When a species of reaction 1 or 2 is below burnout_Y and its
+// lifetime 1/k is under 1/50 of the time left in the interval, its exact solution over that
+// time is depletion to exp(-50): it is converted to its product at once, with its heat of
+// reaction, so the species sum and e + e_chem stay exact. The error is at most burnout_Y in a
+// mass fraction (docs/materials.md).
 #pragma once
 #include "chemistry/tarver.hpp"
 #include "thermal/thermal_model.hpp"
@@ -16,6 +24,7 @@ struct ChemistryControl {
   Real atol_Y = 1e-6;
   Real rtol_T = 1e-5;
   int max_substeps = 20000;
+  Real burnout_Y = 1e-9;
 };
 
 struct ChemistryResult {
@@ -31,6 +40,19 @@ KOKKOS_INLINE_FUNCTION void rhs(const TarverParams& c, const ThermalParams& th, 
   const TarverRates r = tarver_rates(c, y, T);
   for (int s = 0; s < tarver_species; ++s) f[s] = r.dY[s];
   f[tarver_species] = r.heat;
+}
+// Converts species 0 or 1 to the next one where it is burnt out over the time left.
+KOKKOS_INLINE_FUNCTION void burn_out(const TarverParams& c, const ThermalParams& th, const ChemistryControl& ctl, Real* y,
+                                     Real time_left) {
+  const Real T = temperature_from_energy(th, y, y[tarver_species]);
+  for (int s = 0; s < 2; ++s) {
+    if (y[s] == 0 || y[s] > ctl.burnout_Y) continue;
+    const Real k = math::exp(c.lnZ[s] - c.E_over_R[s] / T);
+    if (k * time_left < 50) continue;
+    y[tarver_species] -= c.Q[s] * y[s];
+    y[s + 1] += y[s];
+    y[s] = 0;
+  }
 }
 }  // namespace rkf45_detail
 
@@ -58,6 +80,7 @@ KOKKOS_INLINE_FUNCTION ChemistryResult integrate_chemistry(const TarverParams& c
       break;
     }
     if (t + h > dt) h = dt - t;
+    rkf45_detail::burn_out(c, th, ctl, y, dt - t);
     Real k1[n], k2[n], k3[n], k4[n], k5[n], k6[n], z[n];
     rkf45_detail::rhs(c, th, y, k1);
     for (int m = 0; m < n; ++m) z[m] = y[m] + h * a21 * k1[m];

@@ -201,7 +201,7 @@ RunSummary Simulation::run() {
   summary.cell_updates_per_second =
       summary.wall_seconds > 0 ? double(mesh_->global_cells()) * summary.steps / summary.wall_seconds : 0;
   if (is_root())
-    log_ << "pbxshock: " << summary.stop_reason << " at t = " << clock_.time << " s after " << clock_.step << " steps ("
+    log_ << "pbxshock: " << summary.stop_reason << " at t = " << std::setprecision(6) << clock_.time << " s after " << clock_.step << " steps ("
          << summary.steps << " in this run) in " << std::fixed << std::setprecision(2) << summary.wall_seconds << " s, "
          << std::scientific << summary.cell_updates_per_second << " cell-updates/s" << std::defaultfloat
          << "\npbxshock: outputs in " << oc.directory << "/ (fields_*.h5 + .xmf, history.csv, "
