@@ -1,5 +1,6 @@
-// A 2D ideal-gas problem (Riemann configuration 3, as in inputs/perf/) set up in memory for the
-// benchmarks: N x N cells in patches of P x P, state initialised and ghosts filled.
+// A 2D problem set up in memory for the benchmarks: N x N cells in patches of P x P, state
+// initialised and ghosts filled. By default the ideal-gas Riemann configuration 3 of
+// inputs/perf/; any material and initial condition can be given.
 #pragma once
 #include <memory>
 
@@ -21,16 +22,8 @@ struct Problem {
   long cells() const { return mesh->global_cells(); }
 };
 
-inline Problem make_problem(int n, int patch) {
+inline pbxshock::InitialCondition riemann_config3() {
   using namespace pbxshock;
-  Problem pr;
-  MeshSpec m;
-  m.dim = 2;
-  m.cells = {n, n, 1};
-  m.patch_cells = {patch, patch, 1};
-  BoundaryConditions bc;
-  pr.mesh = std::make_unique<Mesh>(m, bc, 0, 1, pr.material.vars);
-  pr.solver = std::make_unique<HydroSolver>(*pr.mesh, pr.material, SchemeParams{2.0}, 0.5);
   InitialCondition ic;
   ic.kind = InitialKind::quadrants;
   ic.split[0] = ic.split[1] = 0.5;
@@ -38,6 +31,22 @@ inline Problem make_problem(int n, int patch) {
   ic.state[1] = {0.5323, {1.206, 0, 0}, 0.3};
   ic.state[2] = {0.138, {1.206, 1.206, 0}, 0.029};
   ic.state[3] = {0.5323, {0, 1.206, 0}, 0.3};
+  return ic;
+}
+
+inline Problem make_problem(int n, int patch, const pbxshock::MaterialModel& material = Problem::ideal_gas(),
+                            const pbxshock::InitialCondition& ic = riemann_config3(), double length = 1.0) {
+  using namespace pbxshock;
+  Problem pr;
+  pr.material = material;
+  MeshSpec m;
+  m.dim = 2;
+  m.cells = {n, n, 1};
+  m.patch_cells = {patch, patch, 1};
+  m.hi = {length, length, 1};
+  BoundaryConditions bc;
+  pr.mesh = std::make_unique<Mesh>(m, bc, 0, 1, pr.material.vars);
+  pr.solver = std::make_unique<HydroSolver>(*pr.mesh, pr.material, SchemeParams{2.0}, 0.5);
   RealView2 x0("x0", pr.mesh->num_local(), 3);
   auto h = Kokkos::create_mirror_view(x0);
   for (int lp = 0; lp < pr.mesh->num_local(); ++lp)

@@ -42,6 +42,26 @@ if(TARGET pbxshock_serial_space)
            ${CMAKE_CURRENT_BINARY_DIR}/cross_reference/${PBX_CHECKPOINT} ${CMAKE_CURRENT_BINARY_DIR}/cross_serial_space/${PBX_CHECKPOINT} 0)
   set_tests_properties(cross.openmp2_equals_serial PROPERTIES FIXTURES_REQUIRED "cross_reference;cross_serial_space")
 endif()
+# The same three-way check on a solid, reacting HMX deck (stress, melt, conduction, chemistry).
+set(PBX_HMX_CHECKPOINT checkpoint_000040.h5)
+foreach(variant reference serial_space mpi2)
+  set(OUTDIR ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_${variant})
+  configure_file(decks/compare_hmx_2d.xml.in ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_${variant}.xml @ONLY)
+endforeach()
+add_test(NAME cross.hmx_run_reference COMMAND pbxshock ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_reference.xml)
+set_tests_properties(cross.hmx_run_reference PROPERTIES FIXTURES_SETUP cross_hmx_reference ENVIRONMENT "${PBX_TEST_ENV}")
+add_test(NAME cross.hmx_run_mpi2 COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_mpi2.xml)
+set_tests_properties(cross.hmx_run_mpi2 PROPERTIES FIXTURES_SETUP cross_hmx_mpi2 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
+add_test(NAME cross.hmx_mpi2_equals_one_rank COMMAND pbx_compare_patch_files
+         ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_reference/${PBX_HMX_CHECKPOINT} ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_mpi2/${PBX_HMX_CHECKPOINT} 0)
+set_tests_properties(cross.hmx_mpi2_equals_one_rank PROPERTIES FIXTURES_REQUIRED "cross_hmx_reference;cross_hmx_mpi2")
+if(TARGET pbxshock_serial_space)
+  add_test(NAME cross.hmx_run_serial_space COMMAND pbxshock_serial_space ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_serial_space.xml)
+  set_tests_properties(cross.hmx_run_serial_space PROPERTIES FIXTURES_SETUP cross_hmx_serial_space)
+  add_test(NAME cross.hmx_openmp2_equals_serial COMMAND pbx_compare_patch_files
+           ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_reference/${PBX_HMX_CHECKPOINT} ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_serial_space/${PBX_HMX_CHECKPOINT} 0)
+  set_tests_properties(cross.hmx_openmp2_equals_serial PROPERTIES FIXTURES_REQUIRED "cross_hmx_reference;cross_hmx_serial_space")
+endif()
 # A bad deck on 2 ranks: exit code 2, the message once, no hang.
 string(REPLACE ";" " " PBX_MPI_FLAGS_TEXT "${PBX_MPI_FLAGS}")
 add_test(NAME mpi2.bad_deck_exits_2 COMMAND bash -c
@@ -49,7 +69,7 @@ add_test(NAME mpi2.bad_deck_exits_2 COMMAND bash -c
 set_tests_properties(mpi2.bad_deck_exits_2 PROPERTIES TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1")
 # The physics tests again on 2 ranks: patches split across ranks, halos over MPI.
 add_test(NAME mpi2.physics_tests COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock_tests>
-         --gtest_filter=Conservation.*:Restart.*:IsentropicVortex.*:ShockTube.*:Boundaries.*:EulerFlux.Uniform*:Outputs.*)
+         --gtest_filter=Conservation.*:Restart.*:IsentropicVortex.*:ShockTube.*:Boundaries.*:EulerFlux.Uniform*:Outputs.*:Materials/Hugoniot.*Up1500:ElasticPlastic.Piston*:Tarver.*Solver:Conduction.*)
 set_tests_properties(mpi2.physics_tests PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
 # ParaView opens the XDMF sidecars (only where Debian's python3-paraview is installed; it is
 # not a build dependency).

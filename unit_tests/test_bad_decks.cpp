@@ -91,6 +91,19 @@ TEST(BadDecks, EachIsRejectedWithItsOwnMessage) {
       {"probe_outside", deck("probe_outside", "", "<ParameterList name=\"Probes\"><ParameterList name=\"p1\">"
                              "<Parameter name=\"end_x\" type=\"double\" value=\"2\"/></ParameterList></ParameterList>"),
        "Probes/p1: the line leaves the domain along x"},
+      {"tarver_needs_table", deck("tarver_needs_table", "", "<ParameterList name=\"Material\"><Parameter name=\"chemistry\" type=\"string\" value=\"tarver\"/></ParameterList>"),
+       "Material/chemistry: \"tarver\" needs thermal = hmx_cp_table"},
+      {"melt_without_strength", deck("melt_without_strength", "", "<ParameterList name=\"Material\"><Parameter name=\"melting\" type=\"bool\" value=\"true\"/></ParameterList>"),
+       "Material/melting: true needs a strength model"},
+      {"rubbery_above_glassy", deck("rubbery_above_glassy", "", "<ParameterList name=\"Material\"><Parameter name=\"strength\" type=\"string\" value=\"maxwell\"/>"
+                                    "<ParameterList name=\"Maxwell\"><Parameter name=\"rubbery_modulus\" type=\"double\" value=\"2e9\"/></ParameterList></ParameterList>"),
+       "Material/Maxwell/glassy_modulus: 1000000000 Pa must exceed rubbery_modulus 2000000000 Pa"},
+      {"too_many_branches", deck("too_many_branches", "", "<ParameterList name=\"Material\"><Parameter name=\"strength\" type=\"string\" value=\"maxwell\"/>"
+                                 "<ParameterList name=\"Maxwell\"><Parameter name=\"lumping\" type=\"bool\" value=\"false\"/><Parameter name=\"branches\" type=\"int\" value=\"40\"/></ParameterList></ParameterList>"),
+       "Material/Maxwell: 41 transported branches, at most 24"},
+      {"tension_state", deck("tension_state", "", "<ParameterList name=\"Material\"><Parameter name=\"eos\" type=\"string\" value=\"us_up\"/></ParameterList>"
+                             "<ParameterList name=\"Initial Condition\"><ParameterList name=\"Uniform\"><Parameter name=\"density\" type=\"double\" value=\"100\"/><Parameter name=\"pressure\" type=\"double\" value=\"-5e9\"/></ParameterList></ParameterList>"),
+       "Initial Condition/Uniform/pressure: the state (density 100 kg/m^3) has no real sound speed in this EOS"},
   };
   ASSERT_GE(cases.size(), 10u);
   for (const auto& c : cases) expect_rejected(c);

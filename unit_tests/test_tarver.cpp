@@ -12,10 +12,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <vector>
 
 #include "chemistry/rkf45_cell.hpp"
+#include "core/error.hpp"
 #include "run_helpers.hpp"
 #include "solver/hmx_thermal_table.hpp"
 
@@ -183,4 +185,26 @@ TEST(Tarver, AdiabaticExplosionThroughTheSolver) {
             << F_max << std::endl;
   EXPECT_NEAR(t_run / t_ref, 1.0, 1e-2);
   EXPECT_GT(F_prev, 0.5 * F_max);  // after runaway most of the mass is final gas
+}
+
+TEST(Tarver, NonConvergingCellIsReportedNotHidden) {
+  // One substep allowed: a 1500 K cell cannot finish its half step. The run must stop with the
+  // cell, its state and the substep count, and leave the failing state in a field dump.
+  auto deck = testing_helpers::shipped_deck("inputs/verification/adiabatic_explosion.xml");
+  deck.sublist("Material").sublist("Tarver").set("max_substeps", 1);
+  deck.sublist("Initial Condition").sublist("Uniform").set("temperature", 1500.0);
+  deck.sublist("Output").set("directory", std::string("chemistry_failure_test"));
+  std::ostringstream log;
+  try {
+    testing_helpers::run_deck_list(deck, log);
+    FAIL() << "the run did not stop";
+  } catch (const CollectiveRunError& e) {
+    const std::string m = e.what();
+    std::cout << m << std::endl;
+    EXPECT_NE(m.find("chemistry did not converge in patch 0 cell (0,0,0)"), std::string::npos) << m;
+    EXPECT_NE(m.find("RKF45 substeps (limit 1)"), std::string::npos) << m;
+    EXPECT_NE(m.find("T 1500 K"), std::string::npos) << m;
+    EXPECT_NE(m.find("at step 0"), std::string::npos) << m;
+    EXPECT_TRUE(std::filesystem::exists("chemistry_failure_test/fields_000001.h5"));
+  }
 }

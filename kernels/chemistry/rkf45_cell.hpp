@@ -14,6 +14,12 @@
 // time is depletion to exp(-50): it is converted to its product at once, with its heat of
 // reaction, so the species sum and e + e_chem stay exact. The error is at most burnout_Y in a
 // mass fraction (docs/materials.md).
+//
+// Quiescent cells. Most of a crystal is cold most of the time (r1 ~ 1e-18 1/s at 300 K). When
+// one explicit Euler step over the whole interval changes every mass fraction by less than
+// 1e-3 atol_Y and T by less than 1e-3 rtol_T T, that step is taken: RKF45 would accept the
+// interval in one step too, with an error bound far below its tolerance, at six times the
+// cost (measured in perf/RESULTS.md).
 #pragma once
 #include "chemistry/tarver.hpp"
 #include "thermal/thermal_model.hpp"
@@ -73,6 +79,21 @@ KOKKOS_INLINE_FUNCTION ChemistryResult integrate_chemistry(const TarverParams& c
   Real y[n];
   for (int s = 0; s < tarver_species; ++s) y[s] = Y[s];
   y[tarver_species] = e_th;
+  {
+    Real f[n];
+    rkf45_detail::rhs(c, th, y, f);
+    const Real T = temperature_from_energy(th, y, y[tarver_species]);
+    const Real cp = mixture_heat_capacity(th, y, T);
+    bool quiet = math::fabs(f[tarver_species]) * dt < 1e-3 * ctl.rtol_T * T * cp;
+    for (int s = 0; s < tarver_species; ++s) quiet = quiet && math::fabs(f[s]) * dt < 1e-3 * ctl.atol_Y;
+    if (quiet) {
+      for (int s = 0; s < tarver_species; ++s) Y[s] = y[s] + dt * f[s];
+      e_th = y[tarver_species] + dt * f[tarver_species];
+      res.substeps = 1;
+      res.t_reached = dt;
+      return res;
+    }
+  }
   Real t = 0, h = dt;
   while (t < dt) {
     if (res.substeps + res.rejected >= ctl.max_substeps || h < 1e-12 * dt) {

@@ -5,6 +5,7 @@
 
 namespace pbxshock {
 namespace math {
+using Kokkos::Experimental::cbrt;
 using Kokkos::Experimental::exp;
 using Kokkos::Experimental::fabs;
 using Kokkos::Experimental::fmax;

@@ -18,17 +18,17 @@ struct ColdCurve {
 
 KOKKOS_INLINE_FUNCTION ColdCurve birch_murnaghan_cold(Real rho0, Real K0, Real K0_prime, Real e0, Real rho) {
   const Real r = rho / rho0;
-  const Real y = math::pow(r, 2.0 / 3.0);
+  const Real c = math::cbrt(r), y = c * c;  // r^(2/3); cbrt is 3x cheaper than pow (perf/RESULTS.md)
   const Real f = y - 1.0;
   const Real a = 0.75 * (K0_prime - 4.0);
   const Real y32 = y * math::sqrt(y), y52 = y32 * y;
-  ColdCurve c;
-  c.p = 1.5 * K0 * y52 * f * (1.0 + a * f);
+  ColdCurve cc;
+  cc.p = 1.5 * K0 * y52 * f * (1.0 + a * f);
   const Real dp_dy = 1.5 * K0 * ((2.5 * y32 * f + y52) * (1.0 + a * f) + y52 * f * a);
-  c.dp_drho = dp_dy * (2.0 / 3.0) * y / rho;
-  c.e = e0 + 9.0 / 16.0 * K0 / rho0 * (K0_prime * f * f * f + f * f * (6.0 - 4.0 * y));
-  c.de_drho = c.p / (rho * rho);
-  return c;
+  cc.dp_drho = dp_dy * (2.0 / 3.0) * y / rho;
+  cc.e = e0 + 9.0 / 16.0 * K0 / rho0 * (K0_prime * f * f * f + f * f * (6.0 - 4.0 * y));
+  cc.de_drho = cc.p / (rho * rho);
+  return cc;
 }
 
 }  // namespace pbxshock

@@ -14,6 +14,8 @@ namespace pbxshock {
 
 namespace {
 
+constexpr int exact_variable_count_limit = 15;
+
 // Lanes run along i for the y and z sweeps, along j for the x sweep.
 constexpr int lane_dir(int dir) { return dir == 0 ? 1 : 0; }
 
@@ -31,8 +33,10 @@ IndexBox pencil_starts(int np, const PatchShape& s, int dir, int lanes) {
   return b;
 }
 
-// NVMAX sizes the register window; the variable count itself is the material's (nvar <= NVMAX),
-// a compile-time 5 for a fluid so its loops unroll.
+// NVMAX sizes the register window. Up to exact_variable_count_limit it is the material's exact
+// variable count (5 fluid, 9 solid, 13 reacting solid in 2D), so the variable loops unroll:
+// 1.4x faster than a runtime count on the 13-variable HMX step (perf/RESULTS.md). Larger
+// windows hold a runtime count nvar <= NVMAX.
 template <int DIR, int LANES, int NVMAX>
 void launch(const MaterialModel& mat, Real bias, const PatchShape& shape, const Pack5& u, const RealView2& dx,
             const Pack5& du, bool accumulate) {
@@ -54,7 +58,7 @@ void launch(const MaterialModel& mat, Real bias, const PatchShape& shape, const 
       else if constexpr (DIR == 1) j = n;
       else k = n;
     };
-    const int nv = NVMAX == cons::count ? cons::count : nvar;
+    const int nv = NVMAX <= exact_variable_count_limit ? NVMAX : nvar;
     Real q[width][nvmax][LANES], f[width][nvmax][LANES], speed[width][LANES];
     auto load = [&](int slot, int n) {
       for (int l = 0; l < LANES; ++l) {
@@ -131,12 +135,26 @@ void add_flux_divergence(const MaterialModel& mat, const SchemeParams& scheme, c
 #endif
   const int nvar = mat.vars.nvar;
   const Real b = scheme.eno3_bias;
-  if (nvar == cons::count) {
-    if (wide) launch<DIR, 4, cons::count>(mat, b, shape, u, dx, du, accumulate);
-    else launch<DIR, 1, cons::count>(mat, b, shape, u, dx, du, accumulate);
-  } else if (nvar <= 16) {
-    if (wide) launch<DIR, 4, 16>(mat, b, shape, u, dx, du, accumulate);
-    else launch<DIR, 1, 16>(mat, b, shape, u, dx, du, accumulate);
+  // Exact counts of the layouts in use: fluid 5; one branch 9 (2D) / 11 (3D); with species
+  // 13 / 15.
+  switch (nvar) {
+#define PBX_FLUX_EXACT(N)                                               \
+  case N:                                                               \
+    if (wide) launch<DIR, 4, N>(mat, b, shape, u, dx, du, accumulate);  \
+    else launch<DIR, 1, N>(mat, b, shape, u, dx, du, accumulate);       \
+    return;
+    PBX_FLUX_EXACT(5)
+    PBX_FLUX_EXACT(9)
+    PBX_FLUX_EXACT(11)
+    PBX_FLUX_EXACT(13)
+    PBX_FLUX_EXACT(15)
+#undef PBX_FLUX_EXACT
+    default:
+      break;
+  }
+  if (nvar <= 32) {
+    if (wide) launch<DIR, 4, 32>(mat, b, shape, u, dx, du, accumulate);
+    else launch<DIR, 1, 32>(mat, b, shape, u, dx, du, accumulate);
   } else {
     // Many Maxwell branches: one lane keeps the window small.
     PBX_DEVICE_ASSERT(nvar <= max_flux_variables, "too many variables for the flux kernel");

@@ -182,7 +182,7 @@ RunSummary Simulation::run() {
       const long index = clock_.field_index;
       write_fields();
       throw CollectiveRunError(std::string(e.what()) + " at step " + std::to_string(clock_.step) + ", t = " +
-                               std::to_string(clock_.time) + " s; that state is in " + path(numbered("fields", index, ".xmf")));
+                               number_text(clock_.time) + " s; that state is in " + path(numbered("fields", index, ".xmf")));
     }
     ++clock_.step;
     fields_current = false;
