@@ -1,4 +1,4 @@
-<!-- Constant-volume adiabatic explosion of HMX (SPEC §3): a uniform, still 4 x 4 periodic (1 mm square)
+<!-- Constant-volume adiabatic explosion of HMX (SPEC §3): a uniform, still 8 x 8 periodic (1 mm square, four patches)
      block of HMX at 1900 kg/m3 and T0 = 1000 K reacts with the Tarver 3-step chemistry through
      the solver's Strang splitting. Every cell is the same closed system, so max_temperature in
      history.csv is T(t) of one cell; thermal runaway (T = 2000 K) comes at 5.776e-7 s
@@ -12,8 +12,8 @@
   </ParameterList>
   <ParameterList name="Mesh">
     <Parameter name="dimensions" type="int" value="2"/>
-    <Parameter name="cells_x" type="int" value="4"/>
-    <Parameter name="cells_y" type="int" value="4"/>
+    <Parameter name="cells_x" type="int" value="8"/>
+    <Parameter name="cells_y" type="int" value="8"/>
     <Parameter name="patch_cells_x" type="int" value="4"/>
     <Parameter name="patch_cells_y" type="int" value="4"/>
     <Parameter name="x_max" type="double" value="1e-3"/>

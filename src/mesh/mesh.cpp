@@ -31,8 +31,12 @@ Mesh::Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nra
       tree_(spec.dim, root_patches(spec), {bc.periodic(0), bc.periodic(1), bc.periodic(2)}, nranks),
       rank_(rank) {
   local_gids_ = tree_.owned_by(rank);
-  if (local_gids_.empty())
-    throw InputError("Mesh: rank " + std::to_string(rank) + " owns no patch; use fewer ranks or smaller patches");
+  // Decided from the replicated tree, so every rank throws together (an input error is
+  // collective: a rank-local one would leave the others waiting at the next barrier).
+  if (tree_.size() < nranks)
+    throw InputError("Mesh: " + std::to_string(tree_.size()) + " patches for " + std::to_string(nranks) +
+                     " ranks leave a rank without a patch; use fewer ranks or smaller patches");
+  if (local_gids_.empty()) throw RunError("Mesh: the partition left rank " + std::to_string(rank) + " without a patch");
   dx_ = RealView2("patch_dx", local_gids_.size(), 3);
   volume_ = RealView1("patch_cell_volume", local_gids_.size());
   auto hdx = Kokkos::create_mirror_view(dx_);
