@@ -32,3 +32,11 @@ def last_fields(run_dir):
     if not files:
         raise SystemExit(f"no fields_*.h5 in {run_dir}: run the deck first")
     return files[-1]
+
+
+def save_figure(fig, output, run_dir, default_name, tool):
+    """Writes fig to output (or run_dir/default_name) and says where."""
+    out = output or os.path.join(run_dir, default_name)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    print(f"{tool}: wrote {out}")

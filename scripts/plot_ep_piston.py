@@ -14,7 +14,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from pbx_deck import last_fields  # noqa: E402
+from pbx_deck import last_fields, save_figure  # noqa: E402
 from pbx_fields import read_fields  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -39,10 +39,7 @@ def main():
     axes[0].legend(loc="lower left")
     axes[0].set_title(f"elastic-plastic piston, Up = 100 m/s, t = {info['time'] * 1e6:.2f} us")
     axes[-1].set_xlabel("x [mm]")
-    out = a.output or os.path.join(a.run_dir, "ep_piston.png")
-    fig.tight_layout()
-    fig.savefig(out, dpi=120)
-    print(f"plot_ep_piston: wrote {out}")
+    save_figure(fig, a.output, a.run_dir, "ep_piston.png", "plot_ep_piston")
 
 
 if __name__ == "__main__":

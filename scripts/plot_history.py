@@ -7,10 +7,15 @@ usage: plot_history.py RUN_DIR [--log-time] [-o out.png]
 import argparse
 import os
 
+import sys
+
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pbx_deck import save_figure  # noqa: E402
 
 
 def main():
@@ -33,10 +38,7 @@ def main():
         if a.log_time:
             ax.set_xscale("log")
     ax1.set_title(os.path.basename(os.path.normpath(a.run_dir)))
-    out = a.output or os.path.join(a.run_dir, "history.png")
-    fig.tight_layout()
-    fig.savefig(out, dpi=120)
-    print(f"plot_history: wrote {out}")
+    save_figure(fig, a.output, a.run_dir, "history.png", "plot_history")
 
 
 if __name__ == "__main__":

@@ -14,7 +14,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from pbx_deck import last_fields, read_deck  # noqa: E402
+from pbx_deck import last_fields, read_deck, save_figure  # noqa: E402
 from pbx_eos import piston_shock  # noqa: E402
 from pbx_fields import read_fields  # noqa: E402
 
@@ -38,12 +38,9 @@ def main():
         ax.set_ylabel(f"{name} [{unit}]")
         ax.grid(alpha=0.3)
     axes[0].legend()
-    axes[0].set_title(f"{deck('Material/eos')}: piston Up = {up:g} m/s, t = {t * 1e9:.1f} ns, Us(RH) = {us:.1f} m/s")
+    axes[0].set_title(f"{deck('Material/eos')}: Up = {up:g} m/s, t = {t * 1e9:.1f} ns, Us(RH) = {us:.1f} m/s", fontsize=10)
     axes[-1].set_xlabel("x [um]")
-    out = a.output or os.path.join(a.run_dir, "hugoniot.png")
-    fig.tight_layout()
-    fig.savefig(out, dpi=120)
-    print(f"plot_hugoniot: wrote {out}")
+    save_figure(fig, a.output, a.run_dir, "hugoniot.png", "plot_hugoniot")
 
 
 if __name__ == "__main__":

@@ -19,49 +19,37 @@ add_executable(pbx_compare_patch_files compare_patch_files.cpp)
 target_link_libraries(pbx_compare_patch_files PRIVATE HDF5::HDF5 MPI::MPI_C)
 find_program(PBX_MPIEXEC NAMES mpirun mpiexec REQUIRED)
 set(PBX_MPI_FLAGS --allow-run-as-root --oversubscribe -np 2)
-set(PBX_CHECKPOINT checkpoint_000060.h5)
-foreach(variant reference serial_space mpi2)
-  set(OUTDIR ${CMAKE_CURRENT_BINARY_DIR}/cross_${variant})
-  configure_file(decks/compare_2d.xml.in ${CMAKE_CURRENT_BINARY_DIR}/cross_${variant}.xml @ONLY)
-endforeach()
-# Reference: the default flavour's executable on 1 rank (2 OpenMP threads in the OpenMP flavour).
-add_test(NAME cross.run_reference COMMAND pbxshock ${CMAKE_CURRENT_BINARY_DIR}/cross_reference.xml)
-set_tests_properties(cross.run_reference PROPERTIES FIXTURES_SETUP cross_reference ENVIRONMENT "${PBX_TEST_ENV}")
-add_test(NAME cross.run_mpi2 COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_BINARY_DIR}/cross_mpi2.xml)
-set_tests_properties(cross.run_mpi2 PROPERTIES FIXTURES_SETUP cross_mpi2 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
-# Two ranks hold different patches but compute every cell from the same ghost values: bit for bit.
-add_test(NAME cross.mpi2_equals_one_rank COMMAND pbx_compare_patch_files
-         ${CMAKE_CURRENT_BINARY_DIR}/cross_reference/${PBX_CHECKPOINT} ${CMAKE_CURRENT_BINARY_DIR}/cross_mpi2/${PBX_CHECKPOINT} 0)
-set_tests_properties(cross.mpi2_equals_one_rank PROPERTIES FIXTURES_REQUIRED "cross_reference;cross_mpi2")
-if(TARGET pbxshock_serial_space)
-  add_test(NAME cross.run_serial_space COMMAND pbxshock_serial_space ${CMAKE_CURRENT_BINARY_DIR}/cross_serial_space.xml)
-  set_tests_properties(cross.run_serial_space PROPERTIES FIXTURES_SETUP cross_serial_space)
-  # The kernels are pointwise and the only reductions are a max and a min: OpenMP must match
-  # Serial bit for bit, a stronger check than "to round-off".
-  add_test(NAME cross.openmp2_equals_serial COMMAND pbx_compare_patch_files
-           ${CMAKE_CURRENT_BINARY_DIR}/cross_reference/${PBX_CHECKPOINT} ${CMAKE_CURRENT_BINARY_DIR}/cross_serial_space/${PBX_CHECKPOINT} 0)
-  set_tests_properties(cross.openmp2_equals_serial PROPERTIES FIXTURES_REQUIRED "cross_reference;cross_serial_space")
-endif()
-# The same three-way check on a solid, reacting HMX deck (stress, melt, conduction, chemistry).
-set(PBX_HMX_CHECKPOINT checkpoint_000040.h5)
-foreach(variant reference serial_space mpi2)
-  set(OUTDIR ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_${variant})
-  configure_file(decks/compare_hmx_2d.xml.in ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_${variant}.xml @ONLY)
-endforeach()
-add_test(NAME cross.hmx_run_reference COMMAND pbxshock ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_reference.xml)
-set_tests_properties(cross.hmx_run_reference PROPERTIES FIXTURES_SETUP cross_hmx_reference ENVIRONMENT "${PBX_TEST_ENV}")
-add_test(NAME cross.hmx_run_mpi2 COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_mpi2.xml)
-set_tests_properties(cross.hmx_run_mpi2 PROPERTIES FIXTURES_SETUP cross_hmx_mpi2 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
-add_test(NAME cross.hmx_mpi2_equals_one_rank COMMAND pbx_compare_patch_files
-         ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_reference/${PBX_HMX_CHECKPOINT} ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_mpi2/${PBX_HMX_CHECKPOINT} 0)
-set_tests_properties(cross.hmx_mpi2_equals_one_rank PROPERTIES FIXTURES_REQUIRED "cross_hmx_reference;cross_hmx_mpi2")
-if(TARGET pbxshock_serial_space)
-  add_test(NAME cross.hmx_run_serial_space COMMAND pbxshock_serial_space ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_serial_space.xml)
-  set_tests_properties(cross.hmx_run_serial_space PROPERTIES FIXTURES_SETUP cross_hmx_serial_space)
-  add_test(NAME cross.hmx_openmp2_equals_serial COMMAND pbx_compare_patch_files
-           ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_reference/${PBX_HMX_CHECKPOINT} ${CMAKE_CURRENT_BINARY_DIR}/cross_hmx_serial_space/${PBX_HMX_CHECKPOINT} 0)
-  set_tests_properties(cross.hmx_openmp2_equals_serial PROPERTIES FIXTURES_REQUIRED "cross_hmx_reference;cross_hmx_serial_space")
-endif()
+# Three runs of one deck compared bit for bit: the default flavour's executable on 1 rank (2
+# OpenMP threads in the OpenMP flavour), the same on 2 ranks, and the Serial-space twin. Two
+# ranks hold different patches but compute every cell from the same ghost values; the kernels
+# are pointwise and the only reductions are a max and integer counts, so OpenMP must match
+# Serial bit for bit, a stronger check than "to round-off". Tests cross.<tag>run_reference,
+# cross.<tag>mpi2_equals_one_rank, cross.<tag>openmp2_equals_serial.
+function(pbx_add_cross_checks tag deck checkpoint)
+  foreach(variant reference serial_space mpi2)
+    set(OUTDIR ${CMAKE_CURRENT_BINARY_DIR}/cross_${tag}${variant})
+    configure_file(${deck} ${CMAKE_CURRENT_BINARY_DIR}/cross_${tag}${variant}.xml @ONLY)
+  endforeach()
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/cross_${tag})
+  add_test(NAME cross.${tag}run_reference COMMAND pbxshock ${dir}reference.xml)
+  set_tests_properties(cross.${tag}run_reference PROPERTIES FIXTURES_SETUP cross_${tag}reference ENVIRONMENT "${PBX_TEST_ENV}")
+  add_test(NAME cross.${tag}run_mpi2 COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock> ${dir}mpi2.xml)
+  set_tests_properties(cross.${tag}run_mpi2 PROPERTIES FIXTURES_SETUP cross_${tag}mpi2 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
+  add_test(NAME cross.${tag}mpi2_equals_one_rank COMMAND pbx_compare_patch_files
+           ${dir}reference/${checkpoint} ${dir}mpi2/${checkpoint} 0)
+  set_tests_properties(cross.${tag}mpi2_equals_one_rank PROPERTIES FIXTURES_REQUIRED "cross_${tag}reference;cross_${tag}mpi2")
+  if(TARGET pbxshock_serial_space)
+    add_test(NAME cross.${tag}run_serial_space COMMAND pbxshock_serial_space ${dir}serial_space.xml)
+    set_tests_properties(cross.${tag}run_serial_space PROPERTIES FIXTURES_SETUP cross_${tag}serial_space)
+    add_test(NAME cross.${tag}openmp2_equals_serial COMMAND pbx_compare_patch_files
+             ${dir}reference/${checkpoint} ${dir}serial_space/${checkpoint} 0)
+    set_tests_properties(cross.${tag}openmp2_equals_serial PROPERTIES FIXTURES_REQUIRED "cross_${tag}reference;cross_${tag}serial_space")
+  endif()
+endfunction()
+# An ideal gas with every boundary kind, and a solid, reacting HMX deck (stress, melt,
+# conduction, chemistry, a reflecting wall that flips shear stresses).
+pbx_add_cross_checks("" decks/compare_2d.xml.in checkpoint_000060.h5)
+pbx_add_cross_checks(hmx_ decks/compare_hmx_2d.xml.in checkpoint_000040.h5)
 # A bad deck on 2 ranks: exit code 2, the message once, no hang.
 string(REPLACE ";" " " PBX_MPI_FLAGS_TEXT "${PBX_MPI_FLAGS}")
 add_test(NAME mpi2.bad_deck_exits_2 COMMAND bash -c

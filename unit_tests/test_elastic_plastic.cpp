@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "material_fixtures.hpp"
 #include "run_helpers.hpp"
 #include "stress/stress_update.hpp"
 
@@ -93,15 +94,7 @@ TEST(ElasticPlastic, RadialReturnPointFunction) {
 }
 
 TEST(ElasticPlastic, StressConstraintsKeepPlaneStrainAndYield) {
-  MaterialModel m;
-  m.eos.kind = EosKind::stiffened_gas;
-  m.eos.gamma = 4.4;
-  m.eos.p_inf = 6e8;
-  m.strength.kind = StrengthKind::elastic_plastic;
-  m.strength.n_branches = 1;
-  m.strength.G[0] = 10e9;
-  m.strength.yield = 260e6;
-  m.vars = make_layout(2, 1, false);
+  const MaterialModel m = testing_helpers::hmx_elastic_plastic();  // sigma_Y = 260 MPa
   const double rho = 1900;
   // Trial deviator with a trace error (S_zz inconsistent) and beyond yield.
   Real q[9] = {rho, 0, 0, 0, rho * 1e6, rho * 300e6, rho * -100e6, rho * 7e6, rho * 50e6};

@@ -8,6 +8,7 @@
 
 #include "flux/material_flux.hpp"
 #include "recon/eno3.hpp"
+#include "material_fixtures.hpp"
 #include "run_helpers.hpp"
 
 using namespace pbxshock;
@@ -34,19 +35,11 @@ TEST(EulerFlux, HandValues) {
 }
 
 TEST(EulerFlux, StressEntersMomentumAndEnergyFluxes) {
-  // A solid cell (plane strain, one elastic branch, G = 10 GPa): rho = 2000, u = (100, -50),
+  // An HMX cell (plane strain, one elastic branch, G = 10 GPa): rho = 2000, u = (100, -50),
   // S = (xx, yy, zz, xy) = (2e8, -1e8, -1e8, 5e7) Pa, stored as rho S. SPEC §1:
   // F_x(rho u_i) = rho u_i u_x + p delta_ix - S_ix; F_x(rho E) = (rho E + p) u_x - S_ix u_i;
   // F_x(rho S) = rho S u_x; c_L^2 = c^2 + 4 G / (3 rho).
-  MaterialModel m;
-  m.eos.kind = EosKind::stiffened_gas;
-  m.eos.gamma = 4.4;
-  m.eos.p_inf = 6e8;
-  m.strength.kind = StrengthKind::elastic_plastic;
-  m.strength.n_branches = 1;
-  m.strength.G[0] = 10e9;
-  m.strength.yield = 1e12;
-  m.vars = make_layout(2, 1, false);
+  const MaterialModel m = testing_helpers::hmx_elastic_plastic();
   ASSERT_EQ(m.vars.nvar, 9);
   const double rho = 2000, e = 1e6, S[4] = {2e8, -1e8, -1e8, 5e7};
   Real q[9] = {rho, rho * 100, rho * -50, 0, rho * (e + 0.5 * (100 * 100 + 50 * 50))};

@@ -7,8 +7,7 @@
 
 #include <cmath>
 
-#include "mesh/mesh.hpp"
-#include "solver/hmx_thermal_table.hpp"
+#include "material_fixtures.hpp"
 #include "stress/stress_rate.hpp"
 #include "stress/stress_update.hpp"
 #include "thermal/conduction.hpp"
@@ -17,17 +16,10 @@ using namespace pbxshock;
 
 namespace {
 MaterialModel melting_hmx(ViscosityLaw law) {
-  MaterialModel m;
-  m.eos.kind = EosKind::birch_murnaghan;
-  m.thermal = hmx_thermal_table();
-  m.strength.kind = StrengthKind::elastic_plastic;
-  m.strength.n_branches = 1;
-  m.strength.G[0] = 10e9;
-  m.strength.yield = 260e6;
+  MaterialModel m = testing_helpers::hmx_elastic_plastic();
   m.strength.melt.enabled = true;
   m.strength.melt.law = law;
   m.strength.melt.mu_ref = 0.5;
-  m.vars = make_layout(2, 1, false);
   return m;
 }
 // Conserved state of a still HMX cell at (rho, T) with deviatoric stress S (xx, yy, zz, xy).
@@ -77,13 +69,8 @@ TEST(Melting, CellSwitchesToLiquidAboveTm) {
 
 TEST(Melting, LiquidShearStressAndViscousHeating) {
   const MaterialModel m = melting_hmx(ViscosityLaw::constant);
-  MeshSpec spec;
-  spec.dim = 2;
-  spec.cells = {8, 8, 1};
-  spec.patch_cells = {8, 8, 1};
-  spec.hi = {8e-6, 8e-6, 1};
-  BoundaryConditions bc;
-  Mesh mesh(spec, bc, 0, 1, m.vars);
+  const auto mesh_ptr = testing_helpers::single_patch_mesh(m);
+  const Mesh& mesh = *mesh_ptr;
   const auto& s = mesh.shape();
   Pack5 u("u", 1, 9, s.total(2), s.total(1), s.total(0)), du("du", 1, 9, s.total(2), s.total(1), s.total(0));
   Pack4 T("T", 1, s.total(2), s.total(1), s.total(0));

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "material_fixtures.hpp"
 #include "run_helpers.hpp"
 #include "solver/maxwell_spectrum.hpp"
 #include "stress/stress_rate.hpp"
@@ -54,13 +55,8 @@ TEST(Maxwell, ShearRampReproducesTheSeries) {
   none.enabled = false;
   m.strength = lump_spectrum(box_spectrum(22, 1e9, 2e6, 1e-11, 1e10), none, nullptr);
   m.vars = make_layout(2, m.strength.n_branches, false);
-  MeshSpec spec;
-  spec.dim = 2;
-  spec.cells = {8, 8, 1};
-  spec.patch_cells = {8, 8, 1};
-  spec.hi = {8e-6, 8e-6, 1};
-  BoundaryConditions bc;
-  Mesh mesh(spec, bc, 0, 1, m.vars);
+  const auto mesh_ptr = testing_helpers::single_patch_mesh(m);
+  const Mesh& mesh = *mesh_ptr;
   const auto& s = mesh.shape();
   const int nv = m.vars.nvar;
   Pack5 u("u", 1, nv, s.total(2), s.total(1), s.total(0)), du("du", 1, nv, s.total(2), s.total(1), s.total(0));
