@@ -18,7 +18,7 @@ TEST(EulerFlux, HandValues) {
   // rho = 2, u = (3, -1, 0.5), p = 5, gamma = 1.4: E = p/(gamma-1) + rho|u|^2/2 = 12.5 + 10.25.
   MaterialModel eos;  // ideal gas, gamma 1.4
   const Real q[5] = {2.0, 6.0, -2.0, 1.0, 12.5 + 10.25};
-  const Primitive w = primitive_from_conserved(eos, q);
+  const Primitive w = primitive_from_conserved(flux_model(eos), q);
   EXPECT_NEAR(w.p, 5.0, 1e-12);
   Real f[5];
   material_flux<0>(w, q, 5, f);
@@ -44,7 +44,7 @@ TEST(EulerFlux, StressEntersMomentumAndEnergyFluxes) {
   const double rho = 2000, e = 1e6, S[4] = {2e8, -1e8, -1e8, 5e7};
   Real q[9] = {rho, rho * 100, rho * -50, 0, rho * (e + 0.5 * (100 * 100 + 50 * 50))};
   for (int c = 0; c < 4; ++c) q[5 + c] = rho * S[c];
-  const Primitive w = primitive_from_conserved(m, q);
+  const Primitive w = primitive_from_conserved(flux_model(m), q);
   const double p = eos_pressure(m.eos, rho, e);
   EXPECT_NEAR(w.p, p, 1e-6);
   EXPECT_NEAR(w.c2, eos_sound_speed_sq(m.eos, rho, e) + 4.0 / 3.0 * 10e9 / rho, 1e-6);
@@ -68,7 +68,7 @@ TEST(EulerFlux, SplitEno3IsConsistent) {
   eos.eos.p_inf = 6e8;
   const Real q[5] = {1000.0, 500.0, 0.0, 0.0, 0.0};
   Real qq[5] = {q[0], q[1], q[2], q[3], eos_internal_energy(eos.eos, 1000.0, 1e8) * 1000.0 + 0.5 * 500.0 * 500.0 / 1000.0};
-  const Primitive w = primitive_from_conserved(eos, qq);
+  const Primitive w = primitive_from_conserved(flux_model(eos), qq);
   Real f[5];
   material_flux<0>(w, qq, 5, f);
   const Real alpha = signal_speed<0>(w);

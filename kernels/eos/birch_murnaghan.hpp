@@ -16,7 +16,7 @@ struct ColdCurve {
   Real e, de_drho;  // J/kg, J m^3/kg^2
 };
 
-KOKKOS_INLINE_FUNCTION ColdCurve birch_murnaghan_cold(Real rho0, Real K0, Real K0_prime, Real e0, Real rho) {
+KOKKOS_FORCEINLINE_FUNCTION ColdCurve birch_murnaghan_cold(Real rho0, Real K0, Real K0_prime, Real e0, Real rho) {
   const Real r = rho / rho0;
   const Real c = math::cbrt(r), y = c * c;  // r^(2/3); cbrt is 3x cheaper than pow (perf/RESULTS.md)
   const Real f = y - 1.0;

@@ -43,8 +43,22 @@ struct EosForm {
   Real e_cold;           // J/kg
 };
 
-KOKKOS_INLINE_FUNCTION EosForm eos_form(const EosParams& m, Real rho) {
+// A gas-only kernel (GasOnly = true, chosen on the host when the kind is ideal or stiffened
+// gas) has no switch here, so its loops vectorise: with the switch the ideal-gas flux and CFL
+// kernels ran 1.3x and 4x slower (perf/RESULTS.md).
+inline bool is_gas(EosKind k) { return k == EosKind::ideal_gas || k == EosKind::stiffened_gas; }
+
+template <bool GasOnly = false>
+KOKKOS_FORCEINLINE_FUNCTION EosForm eos_form(const EosParams& m, Real rho) {
   EosForm f{};
+  if constexpr (GasOnly) {
+    f.curve.a = -m.gamma * m.p_inf;
+    f.curve.da_drho = 0;
+    f.curve.b = (m.gamma - 1.0) * rho;
+    f.curve.db_drho = m.gamma - 1.0;
+    f.e_cold = m.p_inf / rho;
+    return f;
+  }
   switch (m.kind) {
     case EosKind::ideal_gas:
     case EosKind::stiffened_gas:
@@ -71,26 +85,26 @@ KOKKOS_INLINE_FUNCTION EosForm eos_form(const EosParams& m, Real rho) {
   return f;
 }
 
-KOKKOS_INLINE_FUNCTION Real eos_pressure(const EosParams& m, Real rho, Real e) {
+KOKKOS_FORCEINLINE_FUNCTION Real eos_pressure(const EosParams& m, Real rho, Real e) {
   const EosForm f = eos_form(m, rho);
   return f.curve.a + f.curve.b * e;
 }
 
-KOKKOS_INLINE_FUNCTION Real eos_internal_energy(const EosParams& m, Real rho, Real p) {
+KOKKOS_FORCEINLINE_FUNCTION Real eos_internal_energy(const EosParams& m, Real rho, Real p) {
   const EosForm f = eos_form(m, rho);
   return (p - f.curve.a) / f.curve.b;
 }
 
 // Returns c^2; a non-positive value flags a state outside the EOS's domain.
-KOKKOS_INLINE_FUNCTION Real eos_sound_speed_sq(const EosForm& f, Real rho, Real e, Real p) {
+KOKKOS_FORCEINLINE_FUNCTION Real eos_sound_speed_sq(const EosForm& f, Real rho, Real e, Real p) {
   return f.curve.da_drho + f.curve.db_drho * e + p * f.curve.b / (rho * rho);
 }
 
-KOKKOS_INLINE_FUNCTION Real eos_sound_speed_sq(const EosParams& m, Real rho, Real e) {
+KOKKOS_FORCEINLINE_FUNCTION Real eos_sound_speed_sq(const EosParams& m, Real rho, Real e) {
   const EosForm f = eos_form(m, rho);
   return eos_sound_speed_sq(f, rho, e, f.curve.a + f.curve.b * e);
 }
 
-KOKKOS_INLINE_FUNCTION Real eos_cold_energy(const EosParams& m, Real rho) { return eos_form(m, rho).e_cold; }
+KOKKOS_FORCEINLINE_FUNCTION Real eos_cold_energy(const EosParams& m, Real rho) { return eos_form(m, rho).e_cold; }
 
 }  // namespace pbxshock

@@ -17,7 +17,7 @@ struct ReferenceCurve {
   Real b, db_drho;
 };
 
-KOKKOS_INLINE_FUNCTION ReferenceCurve us_up_reference(Real rho0, Real c0, Real s, Real gamma0, Real rho) {
+KOKKOS_FORCEINLINE_FUNCTION ReferenceCurve us_up_reference(Real rho0, Real c0, Real s, Real gamma0, Real rho) {
   const Real K0 = rho0 * c0 * c0;
   ReferenceCurve c;
   c.b = gamma0 * rho0;

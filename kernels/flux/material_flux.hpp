@@ -13,13 +13,31 @@
 
 namespace pbxshock {
 
+// What the flux needs of a material: its EOS, its variable layout and the shear stiffness of
+// its branches. Small on purpose: kernels capture it by value (a whole MaterialModel is ~2 KB).
+struct FluxModel {
+  EosParams eos;
+  VarLayout vars;
+  Real shear_modulus = 0;  // sum of the branch moduli
+};
+
+inline FluxModel flux_model(const MaterialModel& m) {
+  FluxModel f;
+  f.eos = m.eos;
+  f.vars = m.vars;
+  f.shear_modulus = shear_modulus(m.strength);
+  return f;
+}
+
 struct Primitive {
   Real rho, u[3], e, p, c2;  // c2: c_L^2 (bulk c^2 for a fluid)
   Real S[6];                 // deviatoric stress, storage order of stress_component
 };
 
 // q holds the conserved variables of one cell in the material's layout.
-KOKKOS_INLINE_FUNCTION Primitive primitive_from_conserved(const MaterialModel& m, const Real* q) {
+// GasOnly: see eos_form.
+template <bool GasOnly = false>
+KOKKOS_FORCEINLINE_FUNCTION Primitive primitive_from_conserved(const FluxModel& m, const Real* q) {
   Primitive w;
   w.rho = q[cons::density];
   const Real inv_rho = 1.0 / w.rho;
@@ -28,19 +46,19 @@ KOKKOS_INLINE_FUNCTION Primitive primitive_from_conserved(const MaterialModel& m
   w.u[2] = q[cons::mom_z] * inv_rho;
   const Real kinetic = 0.5 * w.rho * (w.u[0] * w.u[0] + w.u[1] * w.u[1] + w.u[2] * w.u[2]);
   w.e = (q[cons::energy] - kinetic) * inv_rho;
-  const EosForm f = eos_form(m.eos, w.rho);
+  const EosForm f = eos_form<GasOnly>(m.eos, w.rho);
   w.p = f.curve.a + f.curve.b * w.e;
   w.c2 = eos_sound_speed_sq(f, w.rho, w.e, w.p);
   for (int c = 0; c < 6; ++c) w.S[c] = 0;
   const VarLayout& v = m.vars;
   for (int b = 0; b < v.n_branches; ++b)
     for (int c = 0; c < v.n_stress; ++c) w.S[c] += q[v.stress(b, c)] * inv_rho;
-  if (v.n_branches > 0) w.c2 += 4.0 / 3.0 * shear_modulus(m.strength) * inv_rho;
+  if (v.n_branches > 0) w.c2 += 4.0 / 3.0 * m.shear_modulus * inv_rho;
   return w;
 }
 
 template <int DIR>
-KOKKOS_INLINE_FUNCTION void material_flux(const Primitive& w, const Real* q, int nvar, Real* f) {
+KOKKOS_FORCEINLINE_FUNCTION void material_flux(const Primitive& w, const Real* q, int nvar, Real* f) {
   const Real un = w.u[DIR];
   f[cons::density] = q[cons::density] * un;
   Real work = 0;  // S_in u_i
@@ -57,12 +75,12 @@ KOKKOS_INLINE_FUNCTION void material_flux(const Primitive& w, const Real* q, int
 // Whether a cell's state lies in the EOS's domain: positive density, real sound speed, finite
 // values (NaN fails every comparison, so the tests are written to catch it). One predicate for
 // the time-step check on the device and the bad-cell report on the host.
-KOKKOS_INLINE_FUNCTION bool admissible(const Primitive& w, Real total_energy) {
+KOKKOS_FORCEINLINE_FUNCTION bool admissible(const Primitive& w, Real total_energy) {
   return w.rho > 0 && w.c2 > 0 && w.p - w.p == 0 && total_energy - total_energy == 0;
 }
 
 template <int DIR>
-KOKKOS_INLINE_FUNCTION Real signal_speed(const Primitive& w) {
+KOKKOS_FORCEINLINE_FUNCTION Real signal_speed(const Primitive& w) {
   return math::fabs(w.u[DIR]) + math::sqrt(w.c2 > 0 ? w.c2 : 0.0);
 }
 

@@ -37,8 +37,8 @@ IndexBox pencil_starts(int np, const PatchShape& s, int dir, int lanes) {
 // variable count (5 fluid, 9 solid, 13 reacting solid in 2D), so the variable loops unroll:
 // 1.4x faster than a runtime count on the 13-variable HMX step (perf/RESULTS.md). Larger
 // windows hold a runtime count nvar <= NVMAX.
-template <int DIR, int LANES, int NVMAX>
-void launch(const MaterialModel& mat, Real bias, const PatchShape& shape, const Pack5& u, const RealView2& dx,
+template <int DIR, int LANES, int NVMAX, bool GAS = false>
+void launch(const FluxModel& mat, Real bias, const PatchShape& shape, const Pack5& u, const RealView2& dx,
             const Pack5& du, bool accumulate) {
   constexpr int nvmax = NVMAX;
   const int nvar = mat.vars.nvar;
@@ -66,7 +66,7 @@ void launch(const MaterialModel& mat, Real bias, const PatchShape& shape, const 
         cell(n, l, k, j, i);
         Real qc[nvmax], fc[nvmax];
         for (int v = 0; v < nv; ++v) qc[v] = u(p, v, k, j, i);
-        const Primitive w = primitive_from_conserved(mat, qc);
+        const Primitive w = primitive_from_conserved<GAS>(mat, qc);
         material_flux<DIR>(w, qc, nv, fc);
         for (int v = 0; v < nv; ++v) {
           q[slot][v][l] = qc[v];
@@ -135,13 +135,19 @@ void add_flux_divergence(const MaterialModel& mat, const SchemeParams& scheme, c
 #endif
   const int nvar = mat.vars.nvar;
   const Real b = scheme.eno3_bias;
+  const FluxModel fm = flux_model(mat);
   // Exact counts of the layouts in use: fluid 5; one branch 9 (2D) / 11 (3D); with species
   // 13 / 15.
+  if (nvar == cons::count && is_gas(mat.eos.kind)) {
+    if (wide) launch<DIR, 4, cons::count, true>(fm, b, shape, u, dx, du, accumulate);
+    else launch<DIR, 1, cons::count, true>(fm, b, shape, u, dx, du, accumulate);
+    return;
+  }
   switch (nvar) {
 #define PBX_FLUX_EXACT(N)                                               \
   case N:                                                               \
-    if (wide) launch<DIR, 4, N>(mat, b, shape, u, dx, du, accumulate);  \
-    else launch<DIR, 1, N>(mat, b, shape, u, dx, du, accumulate);       \
+    if (wide) launch<DIR, 4, N>(fm, b, shape, u, dx, du, accumulate);  \
+    else launch<DIR, 1, N>(fm, b, shape, u, dx, du, accumulate);       \
     return;
     PBX_FLUX_EXACT(5)
     PBX_FLUX_EXACT(9)
@@ -153,12 +159,12 @@ void add_flux_divergence(const MaterialModel& mat, const SchemeParams& scheme, c
       break;
   }
   if (nvar <= 32) {
-    if (wide) launch<DIR, 4, 32>(mat, b, shape, u, dx, du, accumulate);
-    else launch<DIR, 1, 32>(mat, b, shape, u, dx, du, accumulate);
+    if (wide) launch<DIR, 4, 32>(fm, b, shape, u, dx, du, accumulate);
+    else launch<DIR, 1, 32>(fm, b, shape, u, dx, du, accumulate);
   } else {
     // Many Maxwell branches: one lane keeps the window small.
     PBX_DEVICE_ASSERT(nvar <= max_flux_variables, "too many variables for the flux kernel");
-    launch<DIR, 1, max_flux_variables>(mat, b, shape, u, dx, du, accumulate);
+    launch<DIR, 1, max_flux_variables>(fm, b, shape, u, dx, du, accumulate);
   }
 }
 

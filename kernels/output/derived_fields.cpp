@@ -12,8 +12,8 @@ const char* species_names[tarver_species] = {"mass_fraction_hmx", "mass_fraction
                                              "mass_fraction_final_gases"};
 
 // Writes the fields of one cell; returns how many.
-KOKKOS_INLINE_FUNCTION int derive(const MaterialModel& m, const Real* q, Real* f) {
-  const Primitive w = primitive_from_conserved(m, q);
+KOKKOS_INLINE_FUNCTION int derive(const MaterialModel& m, const FluxModel& fm, const Real* q, Real* f) {
+  const Primitive w = primitive_from_conserved(fm, q);
   Real Y[tarver_species];
   cell_mass_fractions(m.vars, q, Y);
   f[0] = w.rho;
@@ -49,23 +49,25 @@ std::vector<OutputField> output_fields(const MaterialModel& m) {
 
 void compute_output_fields(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const Pack5& out) {
   const int nvar = m.vars.nvar;
+  const FluxModel fm = flux_model(m);
   par_for("output_fields", interior_box(int(u.extent(0)), shape), KOKKOS_LAMBDA(int p, int k, int j, int i) {
     Real q[max_flux_variables], f[max_output_fields];
     for (int v = 0; v < nvar; ++v) q[v] = u(p, v, k, j, i);
-    const int n = derive(m, q, f);
+    const int n = derive(m, fm, q, f);
     for (int c = 0; c < n; ++c) out(p, c, k, j, i) = f[c];
   });
 }
 
 void gather_output_fields(const MaterialModel& m, const Pack5& u, const IntView2& cells, const RealView2& values) {
   const int nvar = m.vars.nvar;
+  const FluxModel fm = flux_model(m);
   par_for_1d("gather_output_fields", long(cells.extent(0)), KOKKOS_LAMBDA(const long n) {
     const int p = cells(n, 0), k = cells(n, 1), j = cells(n, 2), i = cells(n, 3);
     PBX_DEVICE_ASSERT(p >= 0 && p < int(u.extent(0)) && k < int(u.extent(2)) && j < int(u.extent(3)) && i < int(u.extent(4)),
                       "probe cell outside the pack");
     Real q[max_flux_variables], f[max_output_fields];
     for (int v = 0; v < nvar; ++v) q[v] = u(p, v, k, j, i);
-    const int count = derive(m, q, f);
+    const int count = derive(m, fm, q, f);
     for (int c = 0; c < count; ++c) values(n, c) = f[c];
   });
 }

@@ -5,23 +5,43 @@
 
 namespace pbxshock {
 
-Real max_signal_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const RealView2& dx) {
-  const int dim = shape.dim, nvar = m.vars.nvar;
-  const bool diffusive = m.conduction || has_viscous_stress(m);
+namespace {
+// NV sizes the per-cell copy of the state: a fluid's 5 variables stay in registers.
+template <int NV, bool GAS>
+Real max_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const RealView2& dx) {
+  const int dim = shape.dim, nvar = NV == cons::count ? cons::count : m.vars.nvar;
+  const FluxModel fm = flux_model(m);
   Real rate = 0;
+  if (!(m.conduction || has_viscous_stress(m))) {
+    par_reduce(
+        "max_signal_rate", interior_box(int(u.extent(0)), shape),
+        KOKKOS_LAMBDA(int p, int k, int j, int i, Real& r) {
+          Real q[NV];
+          for (int v = 0; v < nvar; ++v) q[v] = u(p, v, k, j, i);
+          const Primitive w = primitive_from_conserved<GAS>(fm, q);
+          Real cell = 0;
+          const Real c = math::sqrt(w.c2);
+          for (int d = 0; d < dim; ++d) cell += (math::fabs(w.u[d]) + c) / dx(p, d);
+          const bool ok = admissible(w, q[cons::energy]) && cell < bad_state_rate;
+          r = math::fmax(r, ok ? cell : bad_state_rate);
+        },
+        Kokkos::Max<Real>(rate));
+    return rate;
+  }
+  // With explicit diffusion: the cell's viscosity and conductivity add their rates.
   par_reduce(
       "max_signal_rate", interior_box(int(u.extent(0)), shape),
       KOKKOS_LAMBDA(int p, int k, int j, int i, Real& r) {
-        Real q[max_flux_variables];
+        Real q[NV];
         for (int v = 0; v < nvar; ++v) q[v] = u(p, v, k, j, i);
-        const Primitive w = primitive_from_conserved(m, q);
+        const Primitive w = primitive_from_conserved<GAS>(fm, q);
         Real cell = 0, inv_dx2 = 0;
         const Real c = math::sqrt(w.c2);
         for (int d = 0; d < dim; ++d) {
           cell += (math::fabs(w.u[d]) + c) / dx(p, d);
           inv_dx2 += 2.0 / (dx(p, d) * dx(p, d));
         }
-        if (diffusive) {
+        {
           Real Y[tarver_species];
           cell_mass_fractions(m.vars, q, Y);
           const Real T = material_temperature(m, w.rho, w.e, Y);
@@ -37,6 +57,13 @@ Real max_signal_rate(const MaterialModel& m, const PatchShape& shape, const Pack
       },
       Kokkos::Max<Real>(rate));
   return rate;
+}
+}  // namespace
+
+Real max_signal_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const RealView2& dx) {
+  if (m.vars.nvar == cons::count)
+    return is_gas(m.eos.kind) ? max_rate<cons::count, true>(m, shape, u, dx) : max_rate<cons::count, false>(m, shape, u, dx);
+  return max_rate<max_flux_variables, false>(m, shape, u, dx);
 }
 
 }  // namespace pbxshock

@@ -41,7 +41,7 @@ struct StrengthParams {
 };
 
 // Sum of the branch moduli: the shear stiffness seen by an elastic wave.
-KOKKOS_INLINE_FUNCTION Real shear_modulus(const StrengthParams& s) {
+KOKKOS_FORCEINLINE_FUNCTION Real shear_modulus(const StrengthParams& s) {
   Real g = 0;
   for (int b = 0; b < s.n_branches; ++b) g += s.G[b];
   return g;
@@ -61,7 +61,7 @@ KOKKOS_INLINE_FUNCTION Real liquid_viscosity(const MeltParams& m, Real T, Real /
 
 // Stress components in storage order: xx, yy, zz, xy, xz, yz. Plane strain keeps the first
 // four; a 3D run keeps all six.
-KOKKOS_INLINE_FUNCTION int stress_component(int a, int b) {
+KOKKOS_FORCEINLINE_FUNCTION int stress_component(int a, int b) {
   if (a == b) return a;
   const int lo = a < b ? a : b, hi = a < b ? b : a;
   return lo == 0 ? (hi == 1 ? 3 : 4) : 5;

@@ -114,7 +114,7 @@ void HydroSolver::report_chemistry_failure(const ChemistryStepReport& r, double 
     const int p = int(f);
     Real q[max_flux_variables];
     for (int v = 0; v < material_.vars.nvar; ++v) q[v] = h(p, v, k, j, i);
-    const Primitive w = primitive_from_conserved(material_, q);
+    const Primitive w = primitive_from_conserved(flux_model(material_), q);
     Real Y[tarver_species];
     cell_mass_fractions(material_.vars, q, Y);
     const double T = material_temperature(material_, w.rho, w.e, Y);
@@ -147,7 +147,7 @@ void HydroSolver::report_bad_state() {
         for (int i = s.begin(0); i < s.end(0); ++i) {
           Real q[max_flux_variables];
           for (int v = 0; v < material_.vars.nvar; ++v) q[v] = h(p, v, k, j, i);
-          const Primitive w = primitive_from_conserved(material_, q);  // the kernels' own formula
+          const Primitive w = primitive_from_conserved(flux_model(material_), q);  // the kernels' own formula
           if (admissible(w, q[cons::energy])) continue;
           const double rho = w.rho, pr = w.p, c2 = w.c2;
           const auto& g = mesh_.geometry(p);
