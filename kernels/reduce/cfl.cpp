@@ -13,6 +13,8 @@ Real max_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, c
   const FluxModel fm = flux_model(m);
   Real rate = 0;
   if (!(m.conduction || has_viscous_stress(m))) {
+    // Two lambdas on purpose: this one captures only the small FluxModel and vectorises. A
+    // shared per-cell helper struct for both measured 2x slower (perf/RESULTS.md).
     par_reduce(
         "max_signal_rate", interior_box(int(u.extent(0)), shape),
         KOKKOS_LAMBDA(int p, int k, int j, int i, Real& r) {
