@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Plots the elastic-plastic piston run (inputs/verification/ep_piston.xml) against the exact
-ExactPack solution in ../shared/data/ep_piston_up100_t1.2us.csv, as a PNG.
+ExactPack solution in unit_tests/data/ep_piston_up100_t1.2us.csv, as a PNG.
 
 usage: plot_ep_piston.py RUN_DIR [--reference CSV] [-o out.png]
 """
@@ -23,7 +23,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run_dir")
-    ap.add_argument("--reference", default=os.path.join(HERE, "..", "..", "shared", "data", "ep_piston_up100_t1.2us.csv"))
+    ap.add_argument("--reference", default=os.path.join(HERE, "..", "unit_tests", "data", "ep_piston_up100_t1.2us.csv"))
     ap.add_argument("-o", "--output")
     a = ap.parse_args()
     fields, info = read_fields(last_fields(a.run_dir))

@@ -6,7 +6,7 @@ target_link_libraries(pbxshock_tests PRIVATE pbxshock_lib GTest::gtest)
 target_compile_definitions(pbxshock_tests PRIVATE
   PBX_EXECUTABLE="$<TARGET_FILE:pbxshock>"
   PBX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  PBX_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  PBX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 set(PBX_TEST_ENV "OMP_NUM_THREADS=2;OMP_PROC_BIND=spread;OMP_PLACES=threads")
 include(GoogleTest)
 gtest_discover_tests(pbxshock_tests

@@ -1,7 +1,7 @@
 // Elastic-plastic verification (issue 3): the piston of inputs/verification/ep_piston.xml
-// against LANL ExactPack's exact hypoelastic ep_piston solution in
-// ../shared/data/ep_piston_up100_t1.2us.csv (an independent code: elastic precursor at
-// 6520.660 m/s, plastic wave at 5505.528 m/s). Wave speeds within 0.5 %; plateau pressure,
+// against LANL ExactPack's exact hypoelastic ep_piston solution (an independent code; the file
+// unit_tests/data/ep_piston_up100_t1.2us.csv is a copy of shared/data's): elastic precursor at
+// 6520.660 m/s, plastic wave at 5505.528 m/s. Wave speeds within 0.5 %; plateau pressure,
 // velocity and deviatoric stress within 1 %. Also the J2 radial return point function and
 // the plane-strain bookkeeping of the stress constraints.
 #include <gtest/gtest.h>
@@ -37,7 +37,7 @@ ReferenceProfile read_reference(const std::string& path) {
 }  // namespace
 
 TEST(ElasticPlastic, PistonMatchesExactPack) {
-  const auto ref = read_reference(std::string(PBX_SHARED_DATA_DIR) + "/ep_piston_up100_t1.2us.csv");
+  const auto ref = read_reference(std::string(PBX_TEST_DATA_DIR) + "/ep_piston_up100_t1.2us.csv");
   ASSERT_GT(ref.x.size(), 1000u);
   // The reference's three states: plateau at x = 0, precursor just ahead of the plastic wave.
   const double t = 1.2e-6, c_elastic = 6520.660, c_plastic = 5505.528;

@@ -2,7 +2,7 @@
      at 100 m/s drives into a Us-Up Mie-Grueneisen metal (rho0 2790 kg/m3, c0 5330 m/s, s 1.34,
      Gamma0 2) with J2 perfect plasticity (G 28.6 GPa, sigma_Y 0.26 GPa). An elastic precursor at
      the Hugoniot elastic limit runs ahead of the plastic wave. Compared at t = 1.2 us with
-     ../shared/data/ep_piston_up100_t1.2us.csv by unit_tests/test_elastic_plastic.cpp.
+     unit_tests/data/ep_piston_up100_t1.2us.csv by unit_tests/test_elastic_plastic.cpp.
      Plot: python3 scripts/plot_ep_piston.py output/verification/ep_piston
      c_v only sets the output temperature (900 J/(kg K), an aluminium-like value). -->
 <ParameterList name="pbxshock">
