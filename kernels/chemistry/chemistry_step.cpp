@@ -44,14 +44,10 @@ ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const
   par_reduce(
       "chemistry", interior_box(int(u.extent(0)), shape),
       KOKKOS_LAMBDA(int p, int k, int j, int i, ChemistryTally& t) {
-        const Real rho = u(p, cons::density, k, j, i);
-        Real kinetic = 0;
-        for (int a = 0; a < 3; ++a) kinetic += 0.5 * u(p, cons::momentum(a), k, j, i) * u(p, cons::momentum(a), k, j, i) / rho;
-        const Real e = (u(p, cons::energy, k, j, i) - kinetic) / rho;
-        const Real e_cold = eos_cold_energy(m.eos, rho);
-        Real Y[tarver_species];
-        for (int s = 0; s < tarver_species; ++s) Y[s] = u(p, v.species0 + s, k, j, i) / rho;
-        Real e_th = e - e_cold;
+        CellThermo c = pack_cell_thermo(v, u, p, k, j, i);
+        const Real rho = c.rho;
+        Real* Y = c.Y;
+        Real e_th = c.e - eos_cold_energy(m.eos, rho);
         const Real e_th0 = e_th;
         const ChemistryResult r = integrate_chemistry(m.tarver, m.thermal, m.chemistry, Y, e_th, dt);
         const int used = r.substeps + r.rejected;

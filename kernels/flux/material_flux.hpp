@@ -35,8 +35,9 @@ struct Primitive {
 };
 
 // q holds the conserved variables of one cell in the material's layout.
-// GasOnly: see eos_form.
-template <bool GasOnly = false>
+// GasOnly: see eos_form. NV: the size of q when the caller knows it at compile time; a
+// 5-variable state has no branch stresses to read.
+template <bool GasOnly = false, int NV = max_flux_variables>
 KOKKOS_FORCEINLINE_FUNCTION Primitive primitive_from_conserved(const FluxModel& m, const Real* q) {
   Primitive w;
   w.rho = q[cons::density];
@@ -51,9 +52,10 @@ KOKKOS_FORCEINLINE_FUNCTION Primitive primitive_from_conserved(const FluxModel& 
   w.c2 = eos_sound_speed_sq(f, w.rho, w.e, w.p);
   for (int c = 0; c < 6; ++c) w.S[c] = 0;
   const VarLayout& v = m.vars;
-  for (int b = 0; b < v.n_branches; ++b)
+  const int n_branches = NV > cons::count ? v.n_branches : 0;
+  for (int b = 0; b < n_branches; ++b)
     for (int c = 0; c < v.n_stress; ++c) w.S[c] += q[v.stress(b, c)] * inv_rho;
-  if (v.n_branches > 0) w.c2 += 4.0 / 3.0 * m.shear_modulus * inv_rho;
+  if (n_branches > 0) w.c2 += 4.0 / 3.0 * m.shear_modulus * inv_rho;
   return w;
 }
 

@@ -66,7 +66,7 @@ void launch(const FluxModel& mat, Real bias, const PatchShape& shape, const Pack
         cell(n, l, k, j, i);
         Real qc[nvmax], fc[nvmax];
         for (int v = 0; v < nv; ++v) qc[v] = u(p, v, k, j, i);
-        const Primitive w = primitive_from_conserved<GAS>(mat, qc);
+        const Primitive w = primitive_from_conserved<GAS, NVMAX>(mat, qc);
         material_flux<DIR>(w, qc, nv, fc);
         for (int v = 0; v < nv; ++v) {
           q[slot][v][l] = qc[v];

@@ -44,6 +44,35 @@ KOKKOS_INLINE_FUNCTION void cell_mass_fractions(const VarLayout& v, const Real* 
   for (int s = 0; s < tarver_species; ++s) Y[s] = q[v.species0 + s] * inv_rho;
 }
 
+// The thermodynamic state of a cell, from its conserved values q (material layout): density,
+// specific internal energy (total minus kinetic) and mass fractions. The one recovery the
+// source, constraint, chemistry and conduction kernels share.
+struct CellThermo {
+  Real rho, e, Y[tarver_species];
+};
+
+KOKKOS_INLINE_FUNCTION CellThermo cell_thermo(const VarLayout& v, const Real* q) {
+  CellThermo c;
+  c.rho = q[cons::density];
+  Real kinetic = 0;
+  for (int a = 0; a < 3; ++a) kinetic += 0.5 * q[cons::momentum(a)] * q[cons::momentum(a)] / c.rho;
+  c.e = (q[cons::energy] - kinetic) / c.rho;
+  cell_mass_fractions(v, q, c.Y);
+  return c;
+}
+
+// The same read straight from a pack cell (only the variables it needs).
+KOKKOS_INLINE_FUNCTION CellThermo pack_cell_thermo(const VarLayout& v, const Pack5& u, int p, int k, int j, int i) {
+  Real q[cons::count + tarver_species];
+  for (int n = 0; n < cons::count; ++n) q[n] = u(p, n, k, j, i);
+  VarLayout compact = v;  // species copied right after the hydro variables
+  if (v.has_species()) {
+    for (int s = 0; s < tarver_species; ++s) q[cons::count + s] = u(p, v.species0 + s, k, j, i);
+    compact.species0 = cons::count;
+  }
+  return cell_thermo(compact, q);
+}
+
 // Temperature of a cell from (rho, e, Y): the one formula every caller uses.
 KOKKOS_INLINE_FUNCTION Real material_temperature(const MaterialModel& m, Real rho, Real e, const Real* Y) {
   return temperature_from_energy(m.thermal, Y, e - eos_cold_energy(m.eos, rho));

@@ -20,7 +20,7 @@ Real max_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, c
         KOKKOS_LAMBDA(int p, int k, int j, int i, Real& r) {
           Real q[NV];
           for (int v = 0; v < nvar; ++v) q[v] = u(p, v, k, j, i);
-          const Primitive w = primitive_from_conserved<GAS>(fm, q);
+          const Primitive w = primitive_from_conserved<GAS, NV>(fm, q);
           Real cell = 0;
           const Real c = math::sqrt(w.c2);
           for (int d = 0; d < dim; ++d) cell += (math::fabs(w.u[d]) + c) / dx(p, d);
@@ -36,7 +36,7 @@ Real max_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, c
       KOKKOS_LAMBDA(int p, int k, int j, int i, Real& r) {
         Real q[NV];
         for (int v = 0; v < nvar; ++v) q[v] = u(p, v, k, j, i);
-        const Primitive w = primitive_from_conserved<GAS>(fm, q);
+        const Primitive w = primitive_from_conserved<GAS, NV>(fm, q);
         Real cell = 0, inv_dx2 = 0;
         const Real c = math::sqrt(w.c2);
         for (int d = 0; d < dim; ++d) {

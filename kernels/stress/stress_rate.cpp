@@ -21,10 +21,8 @@ KOKKOS_INLINE_FUNCTION void strain_rates(const Real L[3][3], Real D[3][3], Real 
 }
 
 KOKKOS_INLINE_FUNCTION Real cell_pressure(const MaterialModel& m, const Pack5& u, int p, int k, int j, int i) {
-  const Real rho = u(p, cons::density, k, j, i);
-  Real kinetic = 0;
-  for (int a = 0; a < 3; ++a) kinetic += 0.5 * u(p, cons::momentum(a), k, j, i) * u(p, cons::momentum(a), k, j, i) / rho;
-  return eos_pressure(m.eos, rho, (u(p, cons::energy, k, j, i) - kinetic) / rho);
+  const CellThermo c = pack_cell_thermo(m.vars, u, p, k, j, i);
+  return eos_pressure(m.eos, c.rho, c.e);
 }
 
 // Viscous stress 2 eta D^d of a cell, row `row` (the components acting on faces normal to row).

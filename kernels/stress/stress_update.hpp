@@ -32,13 +32,8 @@ KOKKOS_INLINE_FUNCTION void constrain_cell_stress(const MaterialModel& m, Real* 
     for (int c = 0; c < v.n_stress; ++c) s[c] *= f;
   }
   if (m.strength.melt.enabled) {
-    const Real rho = q[cons::density];
-    Real kinetic = 0;
-    for (int a = 0; a < 3; ++a) kinetic += 0.5 * q[cons::momentum(a)] * q[cons::momentum(a)] / rho;
-    const Real e = (q[cons::energy] - kinetic) / rho;
-    Real Y[tarver_species];
-    cell_mass_fractions(v, q, Y);
-    if (is_melted(m, material_temperature(m, rho, e, Y), eos_pressure(m.eos, rho, e)))
+    const CellThermo c = cell_thermo(v, q);
+    if (is_melted(m, material_temperature(m, c.rho, c.e, c.Y), eos_pressure(m.eos, c.rho, c.e)))
       for (int b = 0; b < v.n_branches; ++b)
         for (int c = 0; c < v.n_stress; ++c) q[v.stress(b, c)] = 0;
   }

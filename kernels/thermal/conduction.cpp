@@ -7,12 +7,7 @@ namespace pbxshock {
 
 namespace {
 KOKKOS_INLINE_FUNCTION Real cell_conductivity(const MaterialModel& m, const Pack5& u, Real T, int p, int k, int j, int i) {
-  Real Y[tarver_species] = {1, 0, 0, 0};
-  if (m.vars.has_species()) {
-    const Real rho = u(p, cons::density, k, j, i);
-    for (int s = 0; s < tarver_species; ++s) Y[s] = u(p, m.vars.species0 + s, k, j, i) / rho;
-  }
-  return mixture_conductivity(m.thermal, Y, T);
+  return mixture_conductivity(m.thermal, pack_cell_thermo(m.vars, u, p, k, j, i).Y, T);
 }
 }  // namespace
 

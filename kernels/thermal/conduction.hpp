@@ -15,14 +15,8 @@ void add_conduction(const MaterialModel& m, const PatchShape& shape, const Pack5
 
 // Temperature of one cell of a pack: the one formula every kernel uses.
 KOKKOS_INLINE_FUNCTION Real pack_cell_temperature(const MaterialModel& m, const Pack5& u, int p, int k, int j, int i) {
-  const Real rho = u(p, cons::density, k, j, i);
-  Real kinetic = 0;
-  for (int a = 0; a < 3; ++a) kinetic += 0.5 * u(p, cons::momentum(a), k, j, i) * u(p, cons::momentum(a), k, j, i) / rho;
-  const Real e = (u(p, cons::energy, k, j, i) - kinetic) / rho;
-  Real Y[tarver_species] = {1, 0, 0, 0};
-  if (m.vars.has_species())
-    for (int s = 0; s < tarver_species; ++s) Y[s] = u(p, m.vars.species0 + s, k, j, i) / rho;
-  return material_temperature(m, rho, e, Y);
+  const CellThermo c = pack_cell_thermo(m.vars, u, p, k, j, i);
+  return material_temperature(m, c.rho, c.e, c.Y);
 }
 
 }  // namespace pbxshock

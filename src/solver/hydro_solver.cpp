@@ -99,6 +99,15 @@ void HydroSolver::react(double dt) {
   if (any > 0) report_chemistry_failure(r, dt);
 }
 
+std::string HydroSolver::cell_location(int p, int k, int j, int i) const {
+  const auto& s = mesh_.shape();
+  const auto& g = mesh_.geometry(p);
+  std::ostringstream o;
+  o << "patch " << mesh_.local_gids()[p] << " cell (" << i - s.ng[0] << "," << j - s.ng[1] << "," << k - s.ng[2]
+    << ") at x=(" << g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0] << ", " << g.x0[1] + (j - s.ng[1] + 0.5) * g.dx[1] << ") m";
+  return o.str();
+}
+
 void HydroSolver::report_chemistry_failure(const ChemistryStepReport& r, double dt) {
   // The failed cell was left as it was before the half step: integrate it again on the host
   // (the same function) to say how far it got.
@@ -121,11 +130,7 @@ void HydroSolver::report_chemistry_failure(const ChemistryStepReport& r, double 
     Real e_th = w.e - eos_cold_energy(material_.eos, w.rho);
     Real Yr[tarver_species] = {Y[0], Y[1], Y[2], Y[3]};
     const ChemistryResult res = integrate_chemistry(material_.tarver, material_.thermal, material_.chemistry, Yr, e_th, dt);
-    const auto& s = mesh_.shape();
-    const auto& g = mesh_.geometry(p);
-    msg << "chemistry did not converge in patch " << mesh_.local_gids()[p] << " cell (" << i - s.ng[0] << ","
-        << j - s.ng[1] << "," << k - s.ng[2] << ") at x=(" << g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0] << ", "
-        << g.x0[1] + (j - s.ng[1] + 0.5) * g.dx[1] << ") m: " << res.substeps + res.rejected << " RKF45 substeps (limit "
+    msg << "chemistry did not converge in " << cell_location(p, k, j, i) << ": " << res.substeps + res.rejected << " RKF45 substeps (limit "
         << material_.chemistry.max_substeps << ") reached " << res.t_reached << " s of a " << dt
         << " s half step; state before it: T " << T << " K, density " << w.rho << " kg/m3, Y = (" << Y[0] << ", " << Y[1]
         << ", " << Y[2] << ", " << Y[3] << ")";
@@ -149,12 +154,8 @@ void HydroSolver::report_bad_state() {
           for (int v = 0; v < material_.vars.nvar; ++v) q[v] = h(p, v, k, j, i);
           const Primitive w = primitive_from_conserved(flux_model(material_), q);  // the kernels' own formula
           if (admissible(w, q[cons::energy])) continue;
-          const double rho = w.rho, pr = w.p, c2 = w.c2;
-          const auto& g = mesh_.geometry(p);
-          msg << "non-physical state in patch " << mesh_.local_gids()[p] << " cell (" << i - s.ng[0] << ","
-              << j - s.ng[1] << "," << k - s.ng[2] << ") at x=(" << g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0] << ", "
-              << g.x0[1] + (j - s.ng[1] + 0.5) * g.dx[1] << ") m: density " << rho << " kg/m3, pressure " << pr
-              << " Pa, c^2 " << c2 << " m2/s2";
+          msg << "non-physical state in " << cell_location(p, k, j, i) << ": density " << w.rho << " kg/m3, pressure "
+              << w.p << " Pa, c^2 " << w.c2 << " m2/s2";
           break;
         }
   // Every rank is here (the check was an Allreduce): the lowest rank that found a bad cell

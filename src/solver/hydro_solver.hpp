@@ -35,6 +35,8 @@ class HydroSolver {
   void compute_rate(const Pack5& u);
   void react(double dt);
   [[noreturn]] void report_bad_state();
+  // "patch G cell (i,j,k) at x=(x, y) m" for a local pack index, for error messages.
+  std::string cell_location(int p, int k, int j, int i) const;
   [[noreturn]] void report_chemistry_failure(const ChemistryStepReport& r, double dt);
   Mesh& mesh_;
   MaterialModel material_;
