@@ -72,6 +72,13 @@ function(pbx_add_library name)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/kernels ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${name} PUBLIC pbx_trilinos MPI::MPI_CXX HDF5::HDF5)
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  # FP operations never trap here (no FP exceptions are enabled), so the compiler may evaluate
+  # both arms of a select: without it GCC keeps ENO3's stencil choice as branches and the
+  # flux kernel's face loop stays scalar (perf/RESULTS.md). Results are unchanged (IEEE
+  # arithmetic as before; unlike -ffast-math nothing is reordered).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${name} PUBLIC -fno-trapping-math)
+  endif()
   if(PBX_ARCH_FLAGS)
     separate_arguments(_flags UNIX_COMMAND "${PBX_ARCH_FLAGS}")
     target_compile_options(${name} PUBLIC ${_flags})

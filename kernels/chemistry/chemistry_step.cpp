@@ -41,7 +41,7 @@ ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const
   const long nk = long(u.extent(2)), nj = long(u.extent(3)), ni = long(u.extent(4));
   using detail::ChemistryTally;
   ChemistryTally total;
-  par_reduce(
+  par_reduce_dynamic(  // a hot spot costs thousands of times a cold cell
       "chemistry", interior_box(int(u.extent(0)), shape),
       KOKKOS_LAMBDA(int p, int k, int j, int i, ChemistryTally& t) {
         CellThermo c = pack_cell_thermo(v, u, p, k, j, i);

@@ -16,10 +16,11 @@ struct IndexBox {
 // Tiles of one full row of i by up to 4 rows of j: measured fastest on OpenMP (perf/RESULTS.md,
 // "launch pattern"), ~4x faster than a flattened RangePolicy whose index decode costs three
 // 64-bit divisions per cell. On a GPU the same tile is a 4 x ni thread block.
-inline Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<4>> box_policy(const IndexBox& b) {
+template <class Schedule = Kokkos::Schedule<Kokkos::Static>>
+inline Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<4>, Schedule> box_policy(const IndexBox& b) {
   const long tj = (b.j1 - b.j0) < 4 ? (b.j1 - b.j0) : 4;
-  return Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<4>>({0, b.k0, b.j0, b.i0}, {b.np, b.k1, b.j1, b.i1},
-                                                           {1, 1, tj, b.i1 - b.i0});
+  return Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<4>, Schedule>({0, b.k0, b.j0, b.i0}, {b.np, b.k1, b.j1, b.i1},
+                                                                     {1, 1, tj, b.i1 - b.i0});
 }
 
 inline bool box_is_empty(const IndexBox& b) { return b.i1 <= b.i0 || b.j1 <= b.j0 || b.k1 <= b.k0 || b.np <= 0; }
@@ -43,6 +44,15 @@ template <class Functor, class Reducer>
 inline void par_reduce(const std::string& name, const IndexBox& box, const Functor& f, const Reducer& reducer) {
   if (box_is_empty(box)) return;
   Kokkos::parallel_reduce(name, box_policy(box), f, reducer);
+}
+
+// The same with tiles handed out dynamically, for kernels whose cost varies from cell to cell
+// by orders of magnitude: the chemistry of a hot spot against cold crystal. Static tiles gave
+// one thread all of a hot quadrant (perf/RESULTS.md).
+template <class Functor, class Reducer>
+inline void par_reduce_dynamic(const std::string& name, const IndexBox& box, const Functor& f, const Reducer& reducer) {
+  if (box_is_empty(box)) return;
+  Kokkos::parallel_reduce(name, box_policy<Kokkos::Schedule<Kokkos::Dynamic>>(box), f, reducer);
 }
 
 }  // namespace pbxshock

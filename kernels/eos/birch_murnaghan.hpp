@@ -7,6 +7,7 @@
 // the Earth's Interior", eq. 4.57). de_c/dV = -p_c, so de_c/drho = p_c / rho^2; the unit test
 // checks both against quadrature and finite differences.
 #pragma once
+#include "core/fast_cbrt.hpp"
 #include "core/types.hpp"
 
 namespace pbxshock {
@@ -18,10 +19,12 @@ struct ColdCurve {
 
 KOKKOS_FORCEINLINE_FUNCTION ColdCurve birch_murnaghan_cold(Real rho0, Real K0, Real K0_prime, Real e0, Real rho) {
   const Real r = rho / rho0;
-  const Real c = math::cbrt(r), y = c * c;  // r^(2/3); cbrt is 3x cheaper than pow (perf/RESULTS.md)
+  // r^(1/3) by the vectorisable cube root (3x cheaper than pow as a scalar call, and it lets
+  // the flux kernel's cell loads vectorise: perf/RESULTS.md); sqrt(y) is c itself.
+  const Real c = math::fast_cbrt(r), y = c * c;
   const Real f = y - 1.0;
   const Real a = 0.75 * (K0_prime - 4.0);
-  const Real y32 = y * math::sqrt(y), y52 = y32 * y;
+  const Real y32 = y * c, y52 = y32 * y;
   ColdCurve cc;
   cc.p = 1.5 * K0 * y52 * f * (1.0 + a * f);
   const Real dp_dy = 1.5 * K0 * ((2.5 * y32 * f + y52) * (1.0 + a * f) + y52 * f * a);

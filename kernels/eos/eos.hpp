@@ -43,46 +43,67 @@ struct EosForm {
   Real e_cold;           // J/kg
 };
 
-// A gas-only kernel (GasOnly = true, chosen on the host when the kind is ideal or stiffened
-// gas) has no switch here, so its loops vectorise: with the switch the ideal-gas flux and CFL
-// kernels ran 1.3x and 4x slower (perf/RESULTS.md).
-inline bool is_gas(EosKind k) { return k == EosKind::ideal_gas || k == EosKind::stiffened_gas; }
+// Kernels can fix the EOS at compile time (EosFamily, chosen on the host from the deck's
+// kind): with no switch in a lane loop the loop vectorises. With the switch the ideal-gas flux
+// and CFL kernels ran 1.3x and 4x slower, and the HMX flux kernel's cell loads stayed scalar
+// (perf/RESULTS.md). `any` switches on the kind at run time.
+enum class EosFamily : int { any, gas, birch_murnaghan, us_up };
 
-template <bool GasOnly = false>
-KOKKOS_FORCEINLINE_FUNCTION EosForm eos_form(const EosParams& m, Real rho) {
-  EosForm f{};
-  if constexpr (GasOnly) {
-    f.curve.a = -m.gamma * m.p_inf;
-    f.curve.da_drho = 0;
-    f.curve.b = (m.gamma - 1.0) * rho;
-    f.curve.db_drho = m.gamma - 1.0;
-    f.e_cold = m.p_inf / rho;
-    return f;
-  }
-  switch (m.kind) {
-    case EosKind::ideal_gas:
-    case EosKind::stiffened_gas:
-      f.curve.a = -m.gamma * m.p_inf;
-      f.curve.da_drho = 0;
-      f.curve.b = (m.gamma - 1.0) * rho;
-      f.curve.db_drho = m.gamma - 1.0;
-      f.e_cold = m.p_inf / rho;
-      break;
-    case EosKind::birch_murnaghan: {
-      const ColdCurve c = birch_murnaghan_cold(m.rho0, m.K0, m.K0_prime, m.e0, rho);
-      f.curve.b = rho * (m.gamma0 + m.Z) - m.Z * m.rho0;
-      f.curve.db_drho = m.gamma0 + m.Z;
-      f.curve.a = c.p - f.curve.b * c.e;
-      f.curve.da_drho = c.dp_drho - f.curve.db_drho * c.e - f.curve.b * c.de_drho;
-      f.e_cold = c.e;
-      break;
-    }
-    case EosKind::us_up:
-      f.curve = us_up_reference(m.rho0, m.c0, m.s, m.gamma0, rho);
-      f.e_cold = 0;
-      break;
-  }
+inline bool is_gas(EosKind k) { return k == EosKind::ideal_gas || k == EosKind::stiffened_gas; }
+inline EosFamily eos_family(EosKind k) {
+  if (is_gas(k)) return EosFamily::gas;
+  return k == EosKind::birch_murnaghan ? EosFamily::birch_murnaghan : EosFamily::us_up;
+}
+
+// Ideal and stiffened gas.
+KOKKOS_FORCEINLINE_FUNCTION EosForm gas_form(const EosParams& m, Real rho) {
+  EosForm f;
+  f.curve.a = -m.gamma * m.p_inf;
+  f.curve.da_drho = 0;
+  f.curve.b = (m.gamma - 1.0) * rho;
+  f.curve.db_drho = m.gamma - 1.0;
+  f.e_cold = m.p_inf / rho;
   return f;
+}
+
+KOKKOS_FORCEINLINE_FUNCTION EosForm birch_murnaghan_form(const EosParams& m, Real rho) {
+  const ColdCurve c = birch_murnaghan_cold(m.rho0, m.K0, m.K0_prime, m.e0, rho);
+  EosForm f;
+  f.curve.b = rho * (m.gamma0 + m.Z) - m.Z * m.rho0;
+  f.curve.db_drho = m.gamma0 + m.Z;
+  f.curve.a = c.p - f.curve.b * c.e;
+  f.curve.da_drho = c.dp_drho - f.curve.db_drho * c.e - f.curve.b * c.de_drho;
+  f.e_cold = c.e;
+  return f;
+}
+
+KOKKOS_FORCEINLINE_FUNCTION EosForm us_up_form(const EosParams& m, Real rho) {
+  EosForm f;
+  f.curve = us_up_reference(m.rho0, m.c0, m.s, m.gamma0, rho);
+  f.e_cold = 0;
+  return f;
+}
+
+template <EosFamily F = EosFamily::any>
+KOKKOS_FORCEINLINE_FUNCTION EosForm eos_form(const EosParams& m, Real rho) {
+  if constexpr (F == EosFamily::gas) {
+    return gas_form(m, rho);
+  } else if constexpr (F == EosFamily::birch_murnaghan) {
+    return birch_murnaghan_form(m, rho);
+  } else if constexpr (F == EosFamily::us_up) {
+    return us_up_form(m, rho);
+  } else {
+    switch (m.kind) {
+      case EosKind::ideal_gas:
+      case EosKind::stiffened_gas:
+        return gas_form(m, rho);
+      case EosKind::birch_murnaghan:
+        return birch_murnaghan_form(m, rho);
+      case EosKind::us_up:
+        break;
+    }
+    return us_up_form(m, rho);
+  }
 }
 
 KOKKOS_FORCEINLINE_FUNCTION Real eos_pressure(const EosParams& m, Real rho, Real e) {

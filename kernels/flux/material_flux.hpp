@@ -34,11 +34,10 @@ struct Primitive {
   Real S[6];                 // deviatoric stress, storage order of stress_component
 };
 
-// q holds the conserved variables of one cell in the material's layout.
-// GasOnly: see eos_form. NV: the size of q when the caller knows it at compile time; a
-// 5-variable state has no branch stresses to read.
-template <bool GasOnly = false, int NV = max_flux_variables>
-KOKKOS_FORCEINLINE_FUNCTION Primitive primitive_from_conserved(const FluxModel& m, const Real* q) {
+// The fluid part of the recovery: density, velocity, internal energy, p and the bulk c^2, with
+// S = 0. No loops, so a lane loop around it vectorises (the flux kernel's cell loads).
+template <EosFamily F = EosFamily::any>
+KOKKOS_FORCEINLINE_FUNCTION Primitive fluid_primitive(const FluxModel& m, const Real* q) {
   Primitive w;
   w.rho = q[cons::density];
   const Real inv_rho = 1.0 / w.rho;
@@ -47,15 +46,30 @@ KOKKOS_FORCEINLINE_FUNCTION Primitive primitive_from_conserved(const FluxModel& 
   w.u[2] = q[cons::mom_z] * inv_rho;
   const Real kinetic = 0.5 * w.rho * (w.u[0] * w.u[0] + w.u[1] * w.u[1] + w.u[2] * w.u[2]);
   w.e = (q[cons::energy] - kinetic) * inv_rho;
-  const EosForm f = eos_form<GasOnly>(m.eos, w.rho);
+  const EosForm f = eos_form<F>(m.eos, w.rho);
   w.p = f.curve.a + f.curve.b * w.e;
   w.c2 = eos_sound_speed_sq(f, w.rho, w.e, w.p);
   for (int c = 0; c < 6; ++c) w.S[c] = 0;
+  return w;
+}
+
+// The solid part: S = sum_b (rho S_b) / rho and c_L^2 = c^2 + (4/3) G / rho.
+KOKKOS_FORCEINLINE_FUNCTION void add_branch_stresses(const FluxModel& m, const Real* q, Primitive& w) {
   const VarLayout& v = m.vars;
-  const int n_branches = NV > cons::count ? v.n_branches : 0;
-  for (int b = 0; b < n_branches; ++b)
+  if (v.n_branches == 0) return;
+  const Real inv_rho = 1.0 / w.rho;
+  for (int b = 0; b < v.n_branches; ++b)
     for (int c = 0; c < v.n_stress; ++c) w.S[c] += q[v.stress(b, c)] * inv_rho;
-  if (n_branches > 0) w.c2 += 4.0 / 3.0 * m.shear_modulus * inv_rho;
+  w.c2 += 4.0 / 3.0 * m.shear_modulus * inv_rho;
+}
+
+// q holds the conserved variables of one cell in the material's layout.
+// F: the EOS fixed at compile time (see eos_form). NV: the size of q when the caller knows it
+// at compile time; a 5-variable state has no branch stresses to read.
+template <EosFamily F = EosFamily::any, int NV = max_flux_variables>
+KOKKOS_FORCEINLINE_FUNCTION Primitive primitive_from_conserved(const FluxModel& m, const Real* q) {
+  Primitive w = fluid_primitive<F>(m, q);
+  if constexpr (NV > cons::count) add_branch_stresses(m, q, w);
   return w;
 }
 

@@ -37,7 +37,7 @@ IndexBox pencil_starts(int np, const PatchShape& s, int dir, int lanes) {
 // variable count (5 fluid, 9 solid, 13 reacting solid in 2D), so the variable loops unroll:
 // 1.4x faster than a runtime count on the 13-variable HMX step (perf/RESULTS.md). Larger
 // windows hold a runtime count nvar <= NVMAX.
-template <int DIR, int LANES, int NVMAX, bool GAS = false>
+template <int DIR, int LANES, int NVMAX, EosFamily F>
 void launch(const FluxModel& mat, Real bias, const PatchShape& shape, const Pack5& u, const RealView2& dx,
             const Pack5& du, bool accumulate) {
   constexpr int nvmax = NVMAX;
@@ -59,42 +59,98 @@ void launch(const FluxModel& mat, Real bias, const PatchShape& shape, const Pack
       else k = n;
     };
     const int nv = NVMAX <= exact_variable_count_limit ? NVMAX : nvar;
-    Real q[width][nvmax][LANES], f[width][nvmax][LANES], speed[width][LANES];
-    auto load = [&](int slot, int n) {
-      for (int l = 0; l < LANES; ++l) {
+    // The window: per slot a cell's q and f, and their differences from the previous cell
+    // along the line (dq, df: what the face reconstruction needs), and its signal speed.
+    Real q[width][nvmax][LANES], f[width][nvmax][LANES], dq[width][nvmax][LANES], df[width][nvmax][LANES];
+    Real speed[width][LANES];
+    // A cell's primitive state, physical flux and signal speed into window slot `slot`, in
+    // three lane loops so the costly one (the EOS: a division and a cube root per cell)
+    // vectorises: the branch-stress sum has run-time trip counts and stays out of it.
+    auto load = [&](int slot, int n, int previous_slot) {
+      // Lanes are contiguous in memory in the y and z sweeps; by pointer arithmetic the
+      // compiler sees that (index arithmetic per lane compiled to extract-and-insert gathers).
+      Real qc[nvmax][LANES];
+      {
         int k, j, i;
-        cell(n, l, k, j, i);
-        Real qc[nvmax], fc[nvmax];
-        for (int v = 0; v < nv; ++v) qc[v] = u(p, v, k, j, i);
-        const Primitive w = primitive_from_conserved<GAS, NVMAX>(mat, qc);
-        material_flux<DIR>(w, qc, nv, fc);
+        cell(n, 0, k, j, i);
+        const Real* lane0_cell = &u(p, 0, k, j, i);
+        const long var_stride = long(u.stride(1));
+        const long lane_stride = LD == 0 ? 1 : long(u.stride(3));
+        for (int v = 0; v < nv; ++v)
+          for (int l = 0; l < LANES; ++l) qc[v][l] = lane0_cell[v * var_stride + l * lane_stride];
+      }
+      Real fluid[5][LANES];  // u_x, u_y, u_z, p, c^2
+      for (int l = 0; l < LANES; ++l) {
+        const Real ql[cons::count] = {qc[0][l], qc[1][l], qc[2][l], qc[3][l], qc[4][l]};
+        const Primitive w = fluid_primitive<F>(mat, ql);
+        for (int d = 0; d < 3; ++d) fluid[d][l] = w.u[d];
+        fluid[3][l] = w.p;
+        fluid[4][l] = w.c2;
+      }
+      // add_branch_stresses, lane-wise: summed per lane in a scalar Primitive, the sums were
+      // read back as vectors and stalled on store forwarding (16 % of the load).
+      Real S[6][LANES] = {};
+      if constexpr (NVMAX > cons::count) {
+        const VarLayout& vl = mat.vars;
+        Real inv_rho[LANES];
+        for (int l = 0; l < LANES; ++l) inv_rho[l] = 1.0 / qc[cons::density][l];
+        for (int b = 0; b < vl.n_branches; ++b)
+          for (int c = 0; c < vl.n_stress; ++c)
+            for (int l = 0; l < LANES; ++l) S[c][l] += qc[vl.stress(b, c)][l] * inv_rho[l];
+        if (vl.n_branches > 0)
+          for (int l = 0; l < LANES; ++l) fluid[4][l] += 4.0 / 3.0 * mat.shear_modulus * inv_rho[l];
+      }
+      for (int l = 0; l < LANES; ++l) {
+        Primitive w;
+        w.rho = qc[cons::density][l];
+        for (int d = 0; d < 3; ++d) w.u[d] = fluid[d][l];
+        w.p = fluid[3][l];
+        w.c2 = fluid[4][l];
+        for (int c = 0; c < 6; ++c) w.S[c] = S[c][l];
+        Real ql[nvmax], fc[nvmax];
+        for (int v = 0; v < nv; ++v) ql[v] = qc[v][l];
+        material_flux<DIR>(w, ql, nv, fc);
         for (int v = 0; v < nv; ++v) {
-          q[slot][v][l] = qc[v];
+          q[slot][v][l] = ql[v];
           f[slot][v][l] = fc[v];
         }
         speed[slot][l] = signal_speed<DIR>(w);
       }
+      if (previous_slot >= 0)
+        for (int v = 0; v < nv; ++v)
+          for (int l = 0; l < LANES; ++l) {
+            dq[slot][v][l] = q[slot][v][l] - q[previous_slot][v][l];
+            df[slot][v][l] = f[slot][v][l] - f[previous_slot][v][l];
+          }
     };
-    for (int s = 0; s < width; ++s) load(s, first - 3 + s);
+    for (int s = 0; s < width; ++s) load(s, first - 3 + s, s - 1);
     const Real inv_dx = 1.0 / dx(p, DIR);
     Real left_face[nvmax][LANES];
+    int base = 0;  // the window is a ring: cell n - 3 + s sits in slot (base + s) mod width
     for (int n = first; n <= last; ++n) {  // face n - 1/2
+      int slot[width];
+      for (int s = 0; s < width; ++s) slot[s] = base + s < width ? base + s : base + s - width;
       Real alpha[LANES];
       for (int l = 0; l < LANES; ++l) {
         alpha[l] = 0;
-        for (int s = 0; s < width; ++s) alpha[l] = speed[s][l] > alpha[l] ? speed[s][l] : alpha[l];
+        for (int s = 0; s < width; ++s) alpha[l] = speed[slot[s]][l] > alpha[l] ? speed[slot[s]][l] : alpha[l];
       }
       for (int v = 0; v < nv; ++v) {
         Real face[LANES];
         for (int l = 0; l < LANES; ++l) {
-          Real plus[width], minus[width];
-          for (int s = 0; s < width; ++s) {
-            plus[s] = 0.5 * (f[s][v][l] + alpha[l] * q[s][v][l]);
-            minus[s] = 0.5 * (f[s][v][l] - alpha[l] * q[s][v][l]);
+          // Differences of the split fluxes f +- alpha q between cells s-1 and s (s = 1..5).
+          Real d_plus[width], d_minus[width];
+          for (int s = 1; s < width; ++s) {
+            const Real t = alpha[l] * dq[slot[s]][v][l];
+            d_plus[s] = df[slot[s]][v][l] + t;
+            d_minus[s] = df[slot[s]][v][l] - t;
           }
-          // f+ from cells n-3..n+1 (centred on n-1); f- from n+2..n-2 (centred on n, mirrored).
-          face[l] = eno3_right_face(plus[0], plus[1], plus[2], plus[3], plus[4], bias) +
-                    eno3_right_face(minus[5], minus[4], minus[3], minus[2], minus[1], bias);
+          // f+ from cells n-3..n+1 (centred on n-1); f- from n+2..n-2 (centred on n, mirrored,
+          // so its differences change sign). The split fluxes' factor 1/2 is applied once.
+          const Real plus_centre = f[slot[2]][v][l] + alpha[l] * q[slot[2]][v][l];
+          const Real minus_centre = f[slot[3]][v][l] - alpha[l] * q[slot[3]][v][l];
+          face[l] = 0.5 * (eno3_face_from_differences(plus_centre, d_plus[2], d_plus[3], d_plus[1], d_plus[4], bias) +
+                           eno3_face_from_differences(minus_centre, -d_minus[4], -d_minus[3], -d_minus[5], -d_minus[2], bias));
         }
         if (n > first)
           for (int l = 0; l < LANES; ++l) {
@@ -106,18 +162,39 @@ void launch(const FluxModel& mat, Real bias, const PatchShape& shape, const Pack
         for (int l = 0; l < LANES; ++l) left_face[v][l] = face[l];
       }
       if (n == last) break;
-      // Slide the window one cell along the lines.
-      for (int s = 0; s < width - 1; ++s) {
-        for (int v = 0; v < nv; ++v)
-          for (int l = 0; l < LANES; ++l) {
-            q[s][v][l] = q[s + 1][v][l];
-            f[s][v][l] = f[s + 1][v][l];
-          }
-        for (int l = 0; l < LANES; ++l) speed[s][l] = speed[s + 1][l];
-      }
-      load(width - 1, n + 3);
+      // Advance the window one cell: cell n + 3 replaces cell n - 3 in its slot (a ring, not
+      // a slide: copying the window cost a fifth of the face loop on the 13-variable step).
+      load(base, n + 3, base == 0 ? width - 1 : base - 1);
+      base = base + 1 < width ? base + 1 : 0;
     }
   });
+}
+
+template <int DIR, int NV, EosFamily F>
+void launch_lanes(bool wide, const FluxModel& fm, Real b, const PatchShape& shape, const Pack5& u,
+                  const RealView2& dx, const Pack5& du, bool accumulate) {
+  if (wide) launch<DIR, 4, NV, F>(fm, b, shape, u, dx, du, accumulate);
+  else launch<DIR, 1, NV, F>(fm, b, shape, u, dx, du, accumulate);
+}
+
+// The EOS fixed at compile time for the layouts in use (so the cell loads vectorise): a fluid
+// of any kind (5 variables), and Birch-Murnaghan or Us-Up solids in 2D (9, 13). A gas given
+// strength takes the run-time switch.
+template <int DIR, int NV>
+void launch_family(EosFamily family, bool wide, const FluxModel& fm, Real b, const PatchShape& shape,
+                   const Pack5& u, const RealView2& dx, const Pack5& du, bool accumulate) {
+  switch (family) {
+    case EosFamily::gas:
+      if constexpr (NV == cons::count) return launch_lanes<DIR, NV, EosFamily::gas>(wide, fm, b, shape, u, dx, du, accumulate);
+      break;
+    case EosFamily::birch_murnaghan:
+      return launch_lanes<DIR, NV, EosFamily::birch_murnaghan>(wide, fm, b, shape, u, dx, du, accumulate);
+    case EosFamily::us_up:
+      return launch_lanes<DIR, NV, EosFamily::us_up>(wide, fm, b, shape, u, dx, du, accumulate);
+    case EosFamily::any:
+      break;
+  }
+  launch_lanes<DIR, NV, EosFamily::any>(wide, fm, b, shape, u, dx, du, accumulate);
 }
 
 }  // namespace
@@ -133,39 +210,23 @@ void add_flux_divergence(const MaterialModel& mat, const SchemeParams& scheme, c
 #else
   const bool wide = extent % 4 == 0;
 #endif
-  const int nvar = mat.vars.nvar;
   const Real b = scheme.eno3_bias;
   const FluxModel fm = flux_model(mat);
+  const EosFamily family = eos_family(mat.eos.kind);
   // Exact counts of the layouts in use: fluid 5; one branch 9 (2D) / 11 (3D); with species
   // 13 / 15.
-  if (nvar == cons::count && is_gas(mat.eos.kind)) {
-    if (wide) launch<DIR, 4, cons::count, true>(fm, b, shape, u, dx, du, accumulate);
-    else launch<DIR, 1, cons::count, true>(fm, b, shape, u, dx, du, accumulate);
-    return;
+  switch (mat.vars.nvar) {
+    case 5: return launch_family<DIR, 5>(family, wide, fm, b, shape, u, dx, du, accumulate);
+    case 9: return launch_family<DIR, 9>(family, wide, fm, b, shape, u, dx, du, accumulate);
+    case 13: return launch_family<DIR, 13>(family, wide, fm, b, shape, u, dx, du, accumulate);
+    case 11: return launch_lanes<DIR, 11, EosFamily::any>(wide, fm, b, shape, u, dx, du, accumulate);
+    case 15: return launch_lanes<DIR, 15, EosFamily::any>(wide, fm, b, shape, u, dx, du, accumulate);
+    default: break;
   }
-  switch (nvar) {
-#define PBX_FLUX_EXACT(N)                                               \
-  case N:                                                               \
-    if (wide) launch<DIR, 4, N>(fm, b, shape, u, dx, du, accumulate);  \
-    else launch<DIR, 1, N>(fm, b, shape, u, dx, du, accumulate);       \
-    return;
-    PBX_FLUX_EXACT(5)
-    PBX_FLUX_EXACT(9)
-    PBX_FLUX_EXACT(11)
-    PBX_FLUX_EXACT(13)
-    PBX_FLUX_EXACT(15)
-#undef PBX_FLUX_EXACT
-    default:
-      break;
-  }
-  if (nvar <= 32) {
-    if (wide) launch<DIR, 4, 32>(fm, b, shape, u, dx, du, accumulate);
-    else launch<DIR, 1, 32>(fm, b, shape, u, dx, du, accumulate);
-  } else {
-    // Many Maxwell branches: one lane keeps the window small.
-    PBX_DEVICE_ASSERT(nvar <= max_flux_variables, "too many variables for the flux kernel");
-    launch<DIR, 1, max_flux_variables>(fm, b, shape, u, dx, du, accumulate);
-  }
+  if (mat.vars.nvar <= 32) return launch_lanes<DIR, 32, EosFamily::any>(wide, fm, b, shape, u, dx, du, accumulate);
+  // Many Maxwell branches: one lane keeps the window small.
+  PBX_DEVICE_ASSERT(mat.vars.nvar <= max_flux_variables, "too many variables for the flux kernel");
+  launch<DIR, 1, max_flux_variables, EosFamily::any>(fm, b, shape, u, dx, du, accumulate);
 }
 
 template void add_flux_divergence<0>(const MaterialModel&, const SchemeParams&, const PatchShape&, const Pack5&,

@@ -7,7 +7,7 @@ namespace pbxshock {
 
 namespace {
 // NV sizes the per-cell copy of the state: a fluid's 5 variables stay in registers.
-template <int NV, bool GAS>
+template <int NV, EosFamily F>
 Real max_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const RealView2& dx) {
   const int dim = shape.dim, nvar = NV == cons::count ? cons::count : m.vars.nvar;
   const FluxModel fm = flux_model(m);
@@ -20,7 +20,7 @@ Real max_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, c
         KOKKOS_LAMBDA(int p, int k, int j, int i, Real& r) {
           Real q[NV];
           for (int v = 0; v < nvar; ++v) q[v] = u(p, v, k, j, i);
-          const Primitive w = primitive_from_conserved<GAS, NV>(fm, q);
+          const Primitive w = primitive_from_conserved<F, NV>(fm, q);
           Real cell = 0;
           const Real c = math::sqrt(w.c2);
           for (int d = 0; d < dim; ++d) cell += (math::fabs(w.u[d]) + c) / dx(p, d);
@@ -36,7 +36,7 @@ Real max_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, c
       KOKKOS_LAMBDA(int p, int k, int j, int i, Real& r) {
         Real q[NV];
         for (int v = 0; v < nvar; ++v) q[v] = u(p, v, k, j, i);
-        const Primitive w = primitive_from_conserved<GAS, NV>(fm, q);
+        const Primitive w = primitive_from_conserved<F, NV>(fm, q);
         Real cell = 0, inv_dx2 = 0;
         const Real c = math::sqrt(w.c2);
         for (int d = 0; d < dim; ++d) {
@@ -64,8 +64,9 @@ Real max_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, c
 
 Real max_signal_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const RealView2& dx) {
   if (m.vars.nvar == cons::count)
-    return is_gas(m.eos.kind) ? max_rate<cons::count, true>(m, shape, u, dx) : max_rate<cons::count, false>(m, shape, u, dx);
-  return max_rate<max_flux_variables, false>(m, shape, u, dx);
+    return is_gas(m.eos.kind) ? max_rate<cons::count, EosFamily::gas>(m, shape, u, dx)
+                              : max_rate<cons::count, EosFamily::any>(m, shape, u, dx);
+  return max_rate<max_flux_variables, EosFamily::any>(m, shape, u, dx);
 }
 
 }  // namespace pbxshock
