@@ -41,24 +41,31 @@ struct ChemistryResult {
 };
 
 namespace rkf45_detail {
-KOKKOS_INLINE_FUNCTION void rhs(const TarverParams& c, const ThermalParams& th, const Real* y, Real* f) {
+// The right-hand side at y; returns the temperature it used (the quiescence test reuses it).
+KOKKOS_INLINE_FUNCTION Real rhs(const TarverParams& c, const ThermalParams& th, const Real* y, Real* f) {
   const Real T = temperature_from_energy(th, y, y[tarver_species]);
   const TarverRates r = tarver_rates(c, y, T);
   for (int s = 0; s < tarver_species; ++s) f[s] = r.dY[s];
   f[tarver_species] = r.heat;
+  return T;
 }
-// Converts species 0 or 1 to the next one where it is burnt out over the time left.
-KOKKOS_INLINE_FUNCTION void burn_out(const TarverParams& c, const ThermalParams& th, const ChemistryControl& ctl, Real* y,
+// Converts species 0 or 1 to the next one where it is burnt out over the time left; returns
+// whether y changed. The temperature is only computed when a species is small enough.
+KOKKOS_INLINE_FUNCTION bool burn_out(const TarverParams& c, const ThermalParams& th, const ChemistryControl& ctl, Real* y,
                                      Real time_left) {
-  const Real T = temperature_from_energy(th, y, y[tarver_species]);
+  bool changed = false;
+  Real T = 0;
   for (int s = 0; s < 2; ++s) {
     if (y[s] == 0 || y[s] > ctl.burnout_Y) continue;
+    if (T == 0) T = temperature_from_energy(th, y, y[tarver_species]);
     const Real k = math::exp(c.lnZ[s] - c.E_over_R[s] / T);
     if (k * time_left < 50) continue;
     y[tarver_species] -= c.Q[s] * y[s];
     y[s + 1] += y[s];
     y[s] = 0;
+    changed = true;
   }
+  return changed;
 }
 }  // namespace rkf45_detail
 
@@ -79,10 +86,11 @@ KOKKOS_INLINE_FUNCTION ChemistryResult integrate_chemistry(const TarverParams& c
   Real y[n];
   for (int s = 0; s < tarver_species; ++s) y[s] = Y[s];
   y[tarver_species] = e_th;
+  // f at the start: the quiescence test's, and the first step's k1 unless burn-out changes y.
+  Real f[n];
+  bool f_is_current = true;
   {
-    Real f[n];
-    rkf45_detail::rhs(c, th, y, f);
-    const Real T = temperature_from_energy(th, y, y[tarver_species]);
+    const Real T = rkf45_detail::rhs(c, th, y, f);
     const Real cp = mixture_heat_capacity(th, y, T);
     bool quiet = math::fabs(f[tarver_species]) * dt < 1e-3 * ctl.rtol_T * T * cp;
     for (int s = 0; s < tarver_species; ++s) quiet = quiet && math::fabs(f[s]) * dt < 1e-3 * ctl.atol_Y;
@@ -101,9 +109,13 @@ KOKKOS_INLINE_FUNCTION ChemistryResult integrate_chemistry(const TarverParams& c
       break;
     }
     if (t + h > dt) h = dt - t;
-    rkf45_detail::burn_out(c, th, ctl, y, dt - t);
+    if (rkf45_detail::burn_out(c, th, ctl, y, dt - t)) f_is_current = false;
     Real k1[n], k2[n], k3[n], k4[n], k5[n], k6[n], z[n];
-    rkf45_detail::rhs(c, th, y, k1);
+    if (f_is_current) {
+      for (int m = 0; m < n; ++m) k1[m] = f[m];
+    } else {
+      rkf45_detail::rhs(c, th, y, k1);
+    }
     for (int m = 0; m < n; ++m) z[m] = y[m] + h * a21 * k1[m];
     rkf45_detail::rhs(c, th, z, k2);
     for (int m = 0; m < n; ++m) z[m] = y[m] + h * (a31 * k1[m] + a32 * k2[m]);
@@ -132,13 +144,18 @@ KOKKOS_INLINE_FUNCTION ChemistryResult integrate_chemistry(const TarverParams& c
     if (err != err) {
       h *= 0.2;
       ++res.rejected;
+      for (int m = 0; m < n; ++m) f[m] = k1[m];  // y is unchanged: k1 serves the retry
+      f_is_current = true;
       continue;
     }
     if (err <= 1.0) {
       t += h;
       for (int m = 0; m < n; ++m) y[m] = y4[m];
       ++res.substeps;
+      f_is_current = false;
     } else {
+      for (int m = 0; m < n; ++m) f[m] = k1[m];
+      f_is_current = true;
       ++res.rejected;
     }
     const Real grow = err > 0 ? 0.9 * math::pow(err, -0.2) : 5.0;
