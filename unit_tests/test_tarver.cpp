@@ -117,7 +117,7 @@ CodeRun code_runaway(double T0, double t_ref) {
   const double dt = 2 * t_ref / intervals;
   double T_old = T0;
   for (int n = 0; n < intervals; ++n) {
-    const ChemistryResult r = integrate_chemistry(c, th, ctl, Y, e_th, dt);
+    const ChemistryResult r = integrate_chemistry(c, th, ctl, Y, e_th, dt, frozen_temperature(c, dt));  // as the solver
     EXPECT_TRUE(r.ok);
     const double T = temperature_from_energy(th, Y, e_th);
     out.max_species_error = std::max(out.max_species_error, std::fabs(Y[0] + Y[1] + Y[2] + Y[3] - 1));
@@ -142,6 +142,46 @@ TEST(Tarver, RatesAndHeatHandValues) {
   EXPECT_NEAR(r.dY[3] / r3, 1.0, 1e-12);
   EXPECT_NEAR(r.heat / (-4184 * (100 * r1 - 300 * r2 - 1200 * r3)), 1.0, 1e-12);
   EXPECT_NEAR(r.dY[0] + r.dY[1] + r.dY[2] + r.dY[3], 0.0, 1e-12 * r1);
+}
+
+TEST(Tarver, FrozenCellsAreBelowTheRateThreshold) {
+  // The defining property of frozen_temperature, checked on the rate constants themselves:
+  // k_i(T_f) dt <= 1e-18 for all three reactions, with equality for the limiting one.
+  const TarverParams c;
+  const ThermalParams th = hmx_thermal_table();
+  auto k = [&](int i, double T) { return std::exp(c.lnZ[i] - c.E_over_R[i] / T); };
+  for (double dt : {6.5e-11, 1e-9, 1e-6}) {
+    const double T_f = frozen_temperature(c, dt);
+    double largest = 0;
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_LE(k(i, T_f) * dt, 1e-18 * (1 + 1e-12)) << "reaction " << i + 1 << " dt " << dt;
+      largest = std::max(largest, k(i, T_f) * dt);
+    }
+    EXPECT_NEAR(largest / 1e-18, 1.0, 1e-9) << dt;
+    // Just below T_f the cell is left bitwise as it was; the Euler step it skips would have
+    // changed no mass fraction by more than 2e-18. Just above, it is integrated.
+    for (double T : {T_f - 1.0, T_f + 1.0}) {
+      const Real Y0[4] = {0.9, 0.06, 0.03, 0.01};
+      Real Y[4] = {Y0[0], Y0[1], Y0[2], Y0[3]}, Y_euler[4] = {Y0[0], Y0[1], Y0[2], Y0[3]};
+      const Real e0 = thermal_energy(th, Y0, T);
+      Real e = e0, e_euler = e0;
+      ChemistryControl ctl;
+      const ChemistryResult r = integrate_chemistry(c, th, ctl, Y, e, dt, T_f);
+      integrate_chemistry(c, th, ctl, Y_euler, e_euler, dt, 0.0);
+      if (T < T_f) {
+        EXPECT_EQ(r.substeps, 0);
+        for (int s = 0; s < 4; ++s) {
+          EXPECT_EQ(Y[s], Y0[s]);
+          EXPECT_LE(std::fabs(Y_euler[s] - Y0[s]), 2e-18);
+        }
+        EXPECT_EQ(e, e0);
+      } else {
+        EXPECT_GE(r.substeps, 1);
+      }
+    }
+  }
+  // A step so short that Z_i dt < 1e-18 for every reaction: frozen at any temperature.
+  EXPECT_GT(frozen_temperature(c, 1e-40), 1e299);
 }
 
 TEST(Tarver, AdiabaticExplosionRunawayTimes) {

@@ -41,6 +41,7 @@ ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const
   const long nk = long(u.extent(2)), nj = long(u.extent(3)), ni = long(u.extent(4));
   using detail::ChemistryTally;
   ChemistryTally total;
+  const Real T_frozen = frozen_temperature(m.tarver, dt);
   par_reduce_dynamic(  // a hot spot costs thousands of times a cold cell
       "chemistry", interior_box(int(u.extent(0)), shape),
       KOKKOS_LAMBDA(int p, int k, int j, int i, ChemistryTally& t) {
@@ -49,7 +50,7 @@ ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const
         Real* Y = c.Y;
         Real e_th = c.e - eos_cold_energy(m.eos, rho);
         const Real e_th0 = e_th;
-        const ChemistryResult r = integrate_chemistry(m.tarver, m.thermal, m.chemistry, Y, e_th, dt);
+        const ChemistryResult r = integrate_chemistry(m.tarver, m.thermal, m.chemistry, Y, e_th, dt, T_frozen);
         const int used = r.substeps + r.rejected;
         if (used > t.most) t.most = used;
         if (!r.ok) {
@@ -58,6 +59,7 @@ ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const
           if (t.first < 0 || flat < t.first) t.first = flat;
           return;
         }
+        if (r.substeps == 0) return;  // frozen: unchanged
         for (int s = 0; s < tarver_species; ++s) u(p, v.species0 + s, k, j, i) = rho * Y[s];
         u(p, cons::energy, k, j, i) += rho * (e_th - e_th0);
       },

@@ -15,12 +15,20 @@
 // reaction, so the species sum and e + e_chem stay exact. The error is at most burnout_Y in a
 // mass fraction (docs/materials.md).
 //
+// Frozen cells. Below frozen_temperature(dt) every rate constant is under frozen_change / dt,
+// so one step changes no mass fraction by more than 2e-18 and e_th by less than 1e-18
+// (|Q1| + |Q2| + |Q3|) = 7e-12 J/kg: below round-off for Y1 ~ 1, and under 1e-12 in Y after a
+// million steps. Such a cell is left as it is, without evaluating its rates (three
+// exponentials: most of a cold cell's cost).
+//
 // Quiescent cells. Most of a crystal is cold most of the time (r1 ~ 1e-18 1/s at 300 K). When
 // one explicit Euler step over the whole interval changes every mass fraction by less than
 // 1e-3 atol_Y and T by less than 1e-3 rtol_T T, that step is taken: RKF45 would accept the
 // interval in one step too, with an error bound far below its tolerance, at six times the
 // cost (measured in perf/RESULTS.md).
 #pragma once
+#include <cmath>
+
 #include "chemistry/tarver.hpp"
 #include "thermal/thermal_model.hpp"
 
@@ -40,14 +48,31 @@ struct ChemistryResult {
   Real t_reached = 0;
 };
 
+constexpr Real frozen_change = 1e-18;
+
+// The temperature below which k_i(T) dt < frozen_change for all three reactions: k_i is
+// increasing in T, and Z_i exp(-E_i / (R T)) dt = frozen_change gives
+// T_i = (E_i / R) / (ln Z_i - ln(frozen_change / dt)), or no limit where Z_i dt is already
+// below it. Computed once per sub-step on the host.
+inline Real frozen_temperature(const TarverParams& c, Real dt) {
+  if (!(dt > 0)) return 0;
+  Real T = 1e300;
+  for (int i = 0; i < 3; ++i) {
+    const Real denominator = c.lnZ[i] - std::log(frozen_change / dt);
+    if (denominator > 0) T = std::fmin(T, c.E_over_R[i] / denominator);
+  }
+  return T;
+}
+
 namespace rkf45_detail {
-// The right-hand side at y; returns the temperature it used (the quiescence test reuses it).
-KOKKOS_INLINE_FUNCTION Real rhs(const TarverParams& c, const ThermalParams& th, const Real* y, Real* f) {
-  const Real T = temperature_from_energy(th, y, y[tarver_species]);
+// The right-hand side at y, whose temperature is T.
+KOKKOS_INLINE_FUNCTION void rhs_at(const TarverParams& c, const Real* y, Real T, Real* f) {
   const TarverRates r = tarver_rates(c, y, T);
   for (int s = 0; s < tarver_species; ++s) f[s] = r.dY[s];
   f[tarver_species] = r.heat;
-  return T;
+}
+KOKKOS_INLINE_FUNCTION void rhs(const TarverParams& c, const ThermalParams& th, const Real* y, Real* f) {
+  rhs_at(c, y, temperature_from_energy(th, y, y[tarver_species]), f);
 }
 // Converts species 0 or 1 to the next one where it is burnt out over the time left; returns
 // whether y changed. The temperature is only computed when a species is small enough.
@@ -69,10 +94,11 @@ KOKKOS_INLINE_FUNCTION bool burn_out(const TarverParams& c, const ThermalParams&
 }
 }  // namespace rkf45_detail
 
-// Y (4) and e_th are advanced in place over dt.
+// Y (4) and e_th are advanced in place over dt. T_frozen: frozen_temperature(c, dt), or 0 to
+// integrate every cell. A frozen cell returns with substeps = 0 and Y, e_th untouched.
 KOKKOS_INLINE_FUNCTION ChemistryResult integrate_chemistry(const TarverParams& c, const ThermalParams& th,
                                                            const ChemistryControl& ctl, Real* Y, Real& e_th,
-                                                           Real dt) {
+                                                           Real dt, Real T_frozen = 0) {
   constexpr int n = tarver_species + 1;
   // Fehlberg's tableau.
   constexpr Real a21 = 1.0 / 4;
@@ -90,7 +116,12 @@ KOKKOS_INLINE_FUNCTION ChemistryResult integrate_chemistry(const TarverParams& c
   Real f[n];
   bool f_is_current = true;
   {
-    const Real T = rkf45_detail::rhs(c, th, y, f);
+    const Real T = temperature_from_energy(th, y, y[tarver_species]);
+    if (T < T_frozen) {
+      res.t_reached = dt;
+      return res;
+    }
+    rkf45_detail::rhs_at(c, y, T, f);
     const Real cp = mixture_heat_capacity(th, y, T);
     bool quiet = math::fabs(f[tarver_species]) * dt < 1e-3 * ctl.rtol_T * T * cp;
     for (int s = 0; s < tarver_species; ++s) quiet = quiet && math::fabs(f[s]) * dt < 1e-3 * ctl.atol_Y;

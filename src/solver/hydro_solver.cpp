@@ -129,7 +129,8 @@ void HydroSolver::report_chemistry_failure(const ChemistryStepReport& r, double 
     const double T = material_temperature(material_, w.rho, w.e, Y);
     Real e_th = w.e - eos_cold_energy(material_.eos, w.rho);
     Real Yr[tarver_species] = {Y[0], Y[1], Y[2], Y[3]};
-    const ChemistryResult res = integrate_chemistry(material_.tarver, material_.thermal, material_.chemistry, Yr, e_th, dt);
+    const ChemistryResult res = integrate_chemistry(material_.tarver, material_.thermal, material_.chemistry, Yr, e_th, dt,
+                                                      frozen_temperature(material_.tarver, dt));
     msg << "chemistry did not converge in " << cell_location(p, k, j, i) << ": " << res.substeps + res.rejected << " RKF45 substeps (limit "
         << material_.chemistry.max_substeps << ") reached " << res.t_reached << " s of a " << dt
         << " s half step; state before it: T " << T << " K, density " << w.rho << " kg/m3, Y = (" << Y[0] << ", " << Y[1]
