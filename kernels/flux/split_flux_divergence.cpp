@@ -152,13 +152,18 @@ void launch(const FluxModel& mat, Real bias, const PatchShape& shape, const Pack
           face[l] = 0.5 * (eno3_face_from_differences(plus_centre, d_plus[2], d_plus[3], d_plus[1], d_plus[4], bias) +
                            eno3_face_from_differences(minus_centre, -d_minus[4], -d_minus[3], -d_minus[5], -d_minus[2], bias));
         }
-        if (n > first)
+        if (n > first) {
+          // Pointer arithmetic as in the loads: per-lane index arithmetic cost a fifth of
+          // the x sweep's face loop.
+          int k, j, i;
+          cell(n - 1, 0, k, j, i);
+          Real* const out = &du(p, v, k, j, i);
+          const long lane_stride = LD == 0 ? 1 : long(du.stride(3));
           for (int l = 0; l < LANES; ++l) {
-            int k, j, i;
-            cell(n - 1, l, k, j, i);
             const Real d = -(face[l] - left_face[v][l]) * inv_dx;
-            du(p, v, k, j, i) = accumulate ? du(p, v, k, j, i) + d : d;
+            out[l * lane_stride] = accumulate ? out[l * lane_stride] + d : d;
           }
+        }
         for (int l = 0; l < LANES; ++l) left_face[v][l] = face[l];
       }
       if (n == last) break;

@@ -36,30 +36,31 @@ KOKKOS_INLINE_FUNCTION void viscous_row(const MaterialModel& m, const Pack5& u, 
   for (int a = 0; a < 3; ++a) s[a] = 2.0 * eta * D[a][row];
 }
 
-}  // namespace
-
-void add_stress_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const Pack4& temperature,
-                     const RealView2& dx, const Pack5& du) {
+// NB, NS, DIM: the branch count, stress components and dimension when fixed at compile time
+// (0: the run's), so the common case (one branch, plane strain) has no run-time loop counts.
+template <int NB, int NS, int DIM>
+void launch_stress_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const Pack4& temperature,
+                        const RealView2& dx, const Pack5& du) {
   const VarLayout v = m.vars;
   const bool viscous = has_viscous_stress(m);
-  if (v.n_branches == 0 && !viscous) return;
-  const int dim = shape.dim;
+  const int dim = DIM > 0 ? DIM : shape.dim;
+  const int n_branches = NB > 0 ? NB : v.n_branches, n_stress = NS > 0 ? NS : v.n_stress;
   par_for("stress_rate", interior_box(int(u.extent(0)), shape), KOKKOS_LAMBDA(int p, int k, int j, int i) {
     const Real h[3] = {dx(p, 0), dx(p, 1), dx(p, 2)};
     Real L[3][3], D[3][3], W[3][3];
     velocity_gradient(u, p, k, j, i, dim, h, L);
     strain_rates(L, D, W);
-    const Real rho = u(p, cons::density, k, j, i);
+    const Real rho = u(p, cons::density, k, j, i), inv_rho = 1.0 / rho;
     const bool melted = m.strength.melt.enabled && is_melted(m, temperature(p, k, j, i), cell_pressure(m, u, p, k, j, i));
-    for (int b = 0; b < v.n_branches; ++b) {
+    for (int b = 0; b < n_branches; ++b) {
       Real S[3][3];
       for (int a = 0; a < 3; ++a)
         for (int c = 0; c < 3; ++c) {
           const int n = stress_component(a, c);
-          S[a][c] = n < v.n_stress ? u(p, v.stress(b, n), k, j, i) / rho : 0.0;
+          S[a][c] = n < n_stress ? u(p, v.stress(b, n), k, j, i) * inv_rho : 0.0;
         }
       const Real G = melted ? 0.0 : m.strength.G[b], relax = m.strength.inv_tau[b];
-      for (int n = 0; n < v.n_stress; ++n) {
+      for (int n = 0; n < n_stress; ++n) {
         // Component n = (a, c): xx, yy, zz, xy, xz, yz.
         const int a = n < 3 ? n : (n == 5 ? 1 : 0), c = n < 3 ? n : (n == 3 ? 1 : 2);
         Real rotation = 0;  // (S W - W S)_ac
@@ -83,6 +84,16 @@ void add_stress_rate(const MaterialModel& m, const PatchShape& shape, const Pack
       du(p, cons::energy, k, j, i) += work * inv;
     }
   });
+}
+
+}  // namespace
+
+void add_stress_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const Pack4& temperature,
+                     const RealView2& dx, const Pack5& du) {
+  if (m.vars.n_branches == 0 && !has_viscous_stress(m)) return;
+  if (m.vars.n_branches == 1 && m.vars.n_stress == 4 && shape.dim == 2)
+    return launch_stress_rate<1, 4, 2>(m, shape, u, temperature, dx, du);
+  launch_stress_rate<0, 0, 0>(m, shape, u, temperature, dx, du);
 }
 
 }  // namespace pbxshock

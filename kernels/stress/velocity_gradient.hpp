@@ -18,8 +18,12 @@ KOKKOS_INLINE_FUNCTION void velocity_gradient(const Pack5& u, int p, int k, int 
   for (int b = 0; b < dim; ++b) {
     const int di = b == 0, dj = b == 1, dk = b == 2;
     const Real inv = 0.5 / dx[b];
+    // One division per neighbour, not per component (divisions were most of this kernel).
+    const Real inv_rho_plus = 1.0 / u(p, cons::density, k + dk, j + dj, i + di);
+    const Real inv_rho_minus = 1.0 / u(p, cons::density, k - dk, j - dj, i - di);
     for (int a = 0; a < dim; ++a)
-      L[a][b] = (cell_velocity(u, p, a, k + dk, j + dj, i + di) - cell_velocity(u, p, a, k - dk, j - dj, i - di)) * inv;
+      L[a][b] = (u(p, cons::momentum(a), k + dk, j + dj, i + di) * inv_rho_plus -
+                 u(p, cons::momentum(a), k - dk, j - dj, i - di) * inv_rho_minus) * inv;
   }
 }
 
