@@ -6,6 +6,7 @@
 // Measured against the scalar pencil and a three-kernel version in perf/RESULTS.md.
 #include "flux/split_flux_divergence.hpp"
 
+#include "core/prefetch.hpp"
 #include "core/variables.hpp"
 #include "flux/material_flux.hpp"
 #include "recon/eno3.hpp"
@@ -44,6 +45,8 @@ void launch(const FluxModel& mat, Real bias, const PatchShape& shape, const Pack
   const int nvar = mat.vars.nvar;
   constexpr int width = 6;  // cells n-3..n+2 feed the face n-1/2
   constexpr int LD = lane_dir(DIR);
+  // Cells ahead to prefetch: along x a line holds 8 cells, so 8; across rows, 4 rows.
+  constexpr int prefetch_distance = DIR == 0 ? 8 : 4;
   const int np = int(u.extent(0));
   const int first = shape.begin(DIR), last = shape.end(DIR);  // interior cells [first, last)
   const int lane0 = shape.begin(LD);
@@ -78,6 +81,19 @@ void launch(const FluxModel& mat, Real bias, const PatchShape& shape, const Pack
         const long lane_stride = LD == 0 ? 1 : long(u.stride(3));
         for (int v = 0; v < nv; ++v)
           for (int l = 0; l < LANES; ++l) qc[v][l] = lane0_cell[v * var_stride + l * lane_stride];
+        // Ask for the cell prefetch_distance ahead along the line, every lane's line of every
+        // variable, and for its du (read back by the accumulating sweeps).
+        const int ahead = n + prefetch_distance < last + 2 ? n + prefetch_distance : last + 2;
+        int ka, ja, ia;
+        cell(ahead, 0, ka, ja, ia);
+        const Real* next_cell = &u(p, 0, ka, ja, ia);
+        const Real* next_du = &du(p, 0, ka, ja, ia);
+        const long du_var_stride = long(du.stride(1)), du_lane_stride = LD == 0 ? 1 : long(du.stride(3));
+        for (int v = 0; v < nv; ++v)
+          for (int l = 0; l < LANES; l += (LD == 0 && LANES > 1 ? LANES - 1 : 1)) {
+            prefetch_for_read(next_cell + v * var_stride + l * lane_stride);
+            if (accumulate) prefetch_for_read(next_du + v * du_var_stride + l * du_lane_stride);
+          }
       }
       Real fluid[5][LANES];  // u_x, u_y, u_z, p, c^2
       for (int l = 0; l < LANES; ++l) {

@@ -15,4 +15,17 @@ void rk3_combine(const Rk3Weights& w, Real dt, const Pack5& u0, const Pack5& du,
   par_for_1d("rk3_combine", long(u.span()), KOKKOS_LAMBDA(const long n) { uu[n] = a * uu0[n] + b * (uu[n] + dt * ddu[n]); });
 }
 
+void rk3_first_stage(Real dt, const Pack5& u, const Pack5& du, const Pack5& u0) {
+  // Weights (0, 1): the copy of the step's initial state rides along in the same stream
+  // (a separate deep copy cost another read and write of the whole pack).
+  Real* uu = u.data();
+  Real* uu0 = u0.data();
+  const Real* ddu = du.data();
+  par_for_1d("rk3_first_stage", long(u.span()), KOKKOS_LAMBDA(const long n) {
+    const Real start = uu[n];
+    uu0[n] = start;
+    uu[n] = start + dt * ddu[n];
+  });
+}
+
 }  // namespace pbxshock

@@ -14,4 +14,8 @@ constexpr Rk3Weights rk3_stage_weights[3] = {{0.0, 1.0}, {0.75, 0.25}, {1.0 / 3.
 // Streams over the whole pack, ghosts included; du must be finite there (allocate it zeroed).
 void rk3_combine(const Rk3Weights& w, Real dt, const Pack5& u0, const Pack5& du, const Pack5& u);
 
+// The first stage, u0 = u; u = u + dt du, in one stream: the same values as copying u into u0
+// and calling rk3_combine with rk3_stage_weights[0].
+void rk3_first_stage(Real dt, const Pack5& u, const Pack5& du, const Pack5& u0);
+
 }  // namespace pbxshock

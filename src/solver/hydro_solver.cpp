@@ -81,10 +81,10 @@ void HydroSolver::step(double dt) {
   const Pack5 u = conserved();
   chemistry_substeps_ = 0;
   react(0.5 * dt);
-  Kokkos::deep_copy(u0_, u);
   for (int stage = 0; stage < 3; ++stage) {
     compute_rate(u);
-    rk3_combine(rk3_stage_weights[stage], dt, u0_, du_, u);
+    if (stage == 0) rk3_first_stage(dt, u, du_, u0_);  // also saves the step's initial state in u0_
+    else rk3_combine(rk3_stage_weights[stage], dt, u0_, du_, u);
     apply_stress_constraints(material_, mesh_.shape(), u);
   }
   react(0.5 * dt);
