@@ -70,3 +70,28 @@ TEST(Thermal, TemperatureInverseRoundTrips) {
   EXPECT_NEAR(temperature_from_energy(cv, Y, 2076 * 100.0), 398.14, 1e-9);
   EXPECT_NEAR(thermal_energy(cv, Y, 398.14), 207600.0, 1e-6);
 }
+
+TEST(Thermal, SegmentHintGivesTheSameTemperatureAndBracketsIt) {
+  // The hint only skips the search: for every hint, right or wrong, the temperature must be
+  // bit for bit the unhinted one, the segment returned must bracket it, and c_p with that
+  // segment must equal c_p found by search.
+  const ThermalParams th = hmx_thermal_table();
+  const Real compositions[3][4] = {{1, 0, 0, 0}, {0.2, 0.3, 0.4, 0.1}, {0, 0, 0, 1}};
+  for (const auto& Y : compositions)
+    for (double T = 250; T < 2500; T += 7.3) {
+      const Real e = thermal_energy(th, Y, T);
+      const Real reference = temperature_from_energy(th, Y, e);
+      for (int hint = 0; hint <= th.n_cp; ++hint) {
+        int segment = hint;
+        const Real hinted = temperature_from_energy(th, Y, e, &segment);
+        ASSERT_EQ(hinted, reference) << "T " << T << " hint " << hint;
+        if (segment >= 1 && segment < th.n_cp) {
+          EXPECT_LE(th.cp_T[segment - 1], hinted * (1 + 1e-15));
+          EXPECT_GE(th.cp_T[segment] * (1 + 1e-15), hinted);
+        } else {
+          EXPECT_TRUE(segment == 0 ? hinted <= th.cp_T[0] : hinted >= th.cp_T[th.n_cp - 1]);
+        }
+        ASSERT_EQ(mixture_heat_capacity(th, Y, hinted, segment), mixture_heat_capacity(th, Y, hinted));
+      }
+    }
+}

@@ -71,18 +71,19 @@ KOKKOS_INLINE_FUNCTION void rhs_at(const TarverParams& c, const Real* y, Real T,
   for (int s = 0; s < tarver_species; ++s) f[s] = r.dY[s];
   f[tarver_species] = r.heat;
 }
-KOKKOS_INLINE_FUNCTION void rhs(const TarverParams& c, const ThermalParams& th, const Real* y, Real* f) {
-  rhs_at(c, y, temperature_from_energy(th, y, y[tarver_species]), f);
+// segment: the c_p-table segment hint carried through a cell's integration (thermal_model.hpp).
+KOKKOS_INLINE_FUNCTION void rhs(const TarverParams& c, const ThermalParams& th, const Real* y, Real* f, int* segment) {
+  rhs_at(c, y, temperature_from_energy(th, y, y[tarver_species], segment), f);
 }
 // Converts species 0 or 1 to the next one where it is burnt out over the time left; returns
 // whether y changed. The temperature is only computed when a species is small enough.
 KOKKOS_INLINE_FUNCTION bool burn_out(const TarverParams& c, const ThermalParams& th, const ChemistryControl& ctl, Real* y,
-                                     Real time_left) {
+                                     Real time_left, int* segment) {
   bool changed = false;
   Real T = 0;
   for (int s = 0; s < 2; ++s) {
     if (y[s] == 0 || y[s] > ctl.burnout_Y) continue;
-    if (T == 0) T = temperature_from_energy(th, y, y[tarver_species]);
+    if (T == 0) T = temperature_from_energy(th, y, y[tarver_species], segment);
     const Real k = math::exp(c.lnZ[s] - c.E_over_R[s] / T);
     if (k * time_left < 50) continue;
     y[tarver_species] -= c.Q[s] * y[s];
@@ -115,14 +116,15 @@ KOKKOS_INLINE_FUNCTION ChemistryResult integrate_chemistry(const TarverParams& c
   // f at the start: the quiescence test's, and the first step's k1 unless burn-out changes y.
   Real f[n];
   bool f_is_current = true;
+  int segment = 0;
   {
-    const Real T = temperature_from_energy(th, y, y[tarver_species]);
+    const Real T = temperature_from_energy(th, y, y[tarver_species], &segment);
     if (T < T_frozen) {
       res.t_reached = dt;
       return res;
     }
     rkf45_detail::rhs_at(c, y, T, f);
-    const Real cp = mixture_heat_capacity(th, y, T);
+    const Real cp = mixture_heat_capacity(th, y, T, segment);
     bool quiet = math::fabs(f[tarver_species]) * dt < 1e-3 * ctl.rtol_T * T * cp;
     for (int s = 0; s < tarver_species; ++s) quiet = quiet && math::fabs(f[s]) * dt < 1e-3 * ctl.atol_Y;
     if (quiet) {
@@ -140,23 +142,23 @@ KOKKOS_INLINE_FUNCTION ChemistryResult integrate_chemistry(const TarverParams& c
       break;
     }
     if (t + h > dt) h = dt - t;
-    if (rkf45_detail::burn_out(c, th, ctl, y, dt - t)) f_is_current = false;
+    if (rkf45_detail::burn_out(c, th, ctl, y, dt - t, &segment)) f_is_current = false;
     Real k1[n], k2[n], k3[n], k4[n], k5[n], k6[n], z[n];
     if (f_is_current) {
       for (int m = 0; m < n; ++m) k1[m] = f[m];
     } else {
-      rkf45_detail::rhs(c, th, y, k1);
+      rkf45_detail::rhs(c, th, y, k1, &segment);
     }
     for (int m = 0; m < n; ++m) z[m] = y[m] + h * a21 * k1[m];
-    rkf45_detail::rhs(c, th, z, k2);
+    rkf45_detail::rhs(c, th, z, k2, &segment);
     for (int m = 0; m < n; ++m) z[m] = y[m] + h * (a31 * k1[m] + a32 * k2[m]);
-    rkf45_detail::rhs(c, th, z, k3);
+    rkf45_detail::rhs(c, th, z, k3, &segment);
     for (int m = 0; m < n; ++m) z[m] = y[m] + h * (a41 * k1[m] + a42 * k2[m] + a43 * k3[m]);
-    rkf45_detail::rhs(c, th, z, k4);
+    rkf45_detail::rhs(c, th, z, k4, &segment);
     for (int m = 0; m < n; ++m) z[m] = y[m] + h * (a51 * k1[m] + a52 * k2[m] + a53 * k3[m] + a54 * k4[m]);
-    rkf45_detail::rhs(c, th, z, k5);
+    rkf45_detail::rhs(c, th, z, k5, &segment);
     for (int m = 0; m < n; ++m) z[m] = y[m] + h * (a61 * k1[m] + a62 * k2[m] + a63 * k3[m] + a64 * k4[m] + a65 * k5[m]);
-    rkf45_detail::rhs(c, th, z, k6);
+    rkf45_detail::rhs(c, th, z, k6, &segment);
     Real y4[n], err = 0;
     for (int m = 0; m < n; ++m) {
       y4[m] = y[m] + h * (b1 * k1[m] + b3 * k3[m] + b4 * k4[m] + b5 * k5[m]);
@@ -165,8 +167,8 @@ KOKKOS_INLINE_FUNCTION ChemistryResult integrate_chemistry(const TarverParams& c
       if (m < tarver_species) {
         scaled = math::fabs(y5 - y4[m]) / ctl.atol_Y;
       } else {
-        const Real T = temperature_from_energy(th, y4, y4[m]);
-        const Real cp = mixture_heat_capacity(th, y4, T);
+        const Real T = temperature_from_energy(th, y4, y4[m], &segment);
+        const Real cp = mixture_heat_capacity(th, y4, T, segment);
         scaled = math::fabs(y5 - y4[m]) / (cp * ctl.rtol_T * T);
       }
       // NaN must count as failure: written so that NaN makes err NaN, caught below.

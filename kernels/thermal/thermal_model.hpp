@@ -35,12 +35,24 @@ struct ThermalParams {
 };
 
 namespace thermal_detail {
-// Piecewise-linear table value at T, constant outside [T[0], T[n-1]].
-KOKKOS_INLINE_FUNCTION Real table_value(const Real* T, const Real* v, int n, Real t) {
+// Piecewise-linear table value at T, constant outside [T[0], T[n-1]]. `segment`, when given,
+// is tried first: the m with T[m-1] <= t < T[m] (a caller that just inverted for t knows it);
+// a wrong guess falls back to the search, so the value is the same either way.
+KOKKOS_INLINE_FUNCTION Real table_value(const Real* T, const Real* v, int n, Real t, int segment = 0) {
   if (t <= T[0]) return v[0];
+  if (segment >= 1 && segment < n && T[segment - 1] <= t && t < T[segment]) {
+    const int m = segment;
+    return v[m - 1] + (v[m] - v[m - 1]) * (t - T[m - 1]) / (T[m] - T[m - 1]);
+  }
   for (int m = 1; m < n; ++m)
     if (t < T[m]) return v[m - 1] + (v[m] - v[m - 1]) * (t - T[m - 1]) / (T[m] - T[m - 1]);
   return v[n - 1];
+}
+// sum_s Y_s table[s][m]: a mixture's value at table node m.
+KOKKOS_FORCEINLINE_FUNCTION Real mixture_node(const Real (*table)[thermal_max_points], const Real* Y, int m) {
+  Real c = 0;
+  for (int s = 0; s < thermal_species; ++s) c += Y[s] * table[s][m];
+  return c;
 }
 // Mixture enthalpy-like integral from cp_T[0] to t.
 KOKKOS_INLINE_FUNCTION Real mixture_integral(const ThermalParams& th, const Real* Y, Real t) {
@@ -81,10 +93,12 @@ inline void finalize_cp_table(ThermalParams& th) {
   }
 }
 
-KOKKOS_INLINE_FUNCTION Real mixture_heat_capacity(const ThermalParams& th, const Real* Y, Real T) {
+// segment: as for table_value (0: search).
+KOKKOS_INLINE_FUNCTION Real mixture_heat_capacity(const ThermalParams& th, const Real* Y, Real T, int segment = 0) {
   if (th.kind == ThermalKind::constant_cv) return th.cv;
   Real c = 0;
-  for (int s = 0; s < thermal_species; ++s) c += Y[s] * thermal_detail::table_value(th.cp_T, th.cp[s], th.n_cp, T);
+  for (int s = 0; s < thermal_species; ++s)
+    c += Y[s] * thermal_detail::table_value(th.cp_T, th.cp[s], th.n_cp, T, segment);
   return c;
 }
 
@@ -104,28 +118,41 @@ KOKKOS_INLINE_FUNCTION Real thermal_energy(const ThermalParams& th, const Real* 
 }
 
 // The inverse of thermal_energy: exact on each piecewise-quadratic segment.
-KOKKOS_INLINE_FUNCTION Real temperature_from_energy(const ThermalParams& th, const Real* Y, Real e_th) {
+// `segment` (optional, in and out): the table segment m of the result (cp_T[m-1] <= T <
+// cp_T[m] up to rounding; 0 below the table, n past it). Given the previous call's, the segment
+// is checked first and the search skipped when it still holds: a cell's RKF45 stages stay in
+// one segment, and the search was most of a reacting cell's cost (perf/RESULTS.md). The
+// result is the same with or without it.
+KOKKOS_INLINE_FUNCTION Real temperature_from_energy(const ThermalParams& th, const Real* Y, Real e_th,
+                                                    int* segment = nullptr) {
+  using thermal_detail::mixture_node;
   if (th.kind == ThermalKind::constant_cv) return th.T0 + e_th / th.cv;
   const int n = th.n_cp;
   Real h = e_th;  // target of the integral from cp_T[0]
   for (int s = 0; s < thermal_species; ++s) h += Y[s] * th.H0[s];
-  Real c_lo = 0, H_lo = 0;
-  for (int s = 0; s < thermal_species; ++s) c_lo += Y[s] * th.cp[s][0];
-  if (h <= 0) return th.cp_T[0] + h / c_lo;
+  // H_lo + c_lo tau + slope tau^2 / 2 = h on segment m, solved in the cancellation-free form.
+  auto solve = [&](int m, Real c_lo, Real c_hi, Real H_lo) {
+    const Real slope = (c_hi - c_lo) / (th.cp_T[m] - th.cp_T[m - 1]), d = h - H_lo;
+    if (segment) *segment = m;
+    return th.cp_T[m - 1] + 2.0 * d / (c_lo + math::sqrt(c_lo * c_lo + 2.0 * slope * d));
+  };
+  if (segment && *segment >= 1 && *segment < n && h > 0) {
+    const int m = *segment;
+    const Real H_lo = m == 1 ? 0.0 : mixture_node(th.H, Y, m - 1), H_hi = mixture_node(th.H, Y, m);
+    if (h >= H_lo && h < H_hi) return solve(m, mixture_node(th.cp, Y, m - 1), mixture_node(th.cp, Y, m), H_lo);
+  }
+  Real c_lo = mixture_node(th.cp, Y, 0), H_lo = 0;
+  if (h <= 0) {
+    if (segment) *segment = 0;
+    return th.cp_T[0] + h / c_lo;
+  }
   for (int m = 1; m < n; ++m) {
-    Real c_hi = 0, H_hi = 0;
-    for (int s = 0; s < thermal_species; ++s) {
-      c_hi += Y[s] * th.cp[s][m];
-      H_hi += Y[s] * th.H[s][m];
-    }
-    if (h < H_hi) {
-      // H_lo + c_lo tau + slope tau^2 / 2 = h, solved in the cancellation-free form.
-      const Real slope = (c_hi - c_lo) / (th.cp_T[m] - th.cp_T[m - 1]), d = h - H_lo;
-      return th.cp_T[m - 1] + 2.0 * d / (c_lo + math::sqrt(c_lo * c_lo + 2.0 * slope * d));
-    }
+    const Real c_hi = mixture_node(th.cp, Y, m), H_hi = mixture_node(th.H, Y, m);
+    if (h < H_hi) return solve(m, c_lo, c_hi, H_lo);
     c_lo = c_hi;
     H_lo = H_hi;
   }
+  if (segment) *segment = n;
   return th.cp_T[n - 1] + (h - H_lo) / c_lo;
 }
 
