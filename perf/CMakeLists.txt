@@ -1,4 +1,6 @@
-# Google Benchmark suite: kernel benchmarks and the whole RK3 step (perf/README.md).
+# Google Benchmark suite: kernel benchmarks and the whole RK3 step (how to run them and the figures: perf/RESULTS.md).
 find_package(benchmark REQUIRED)
 add_executable(pbxshock_bench bench_main.cpp bench_kernels.cpp bench_step.cpp bench_materials.cpp)
 target_link_libraries(pbxshock_bench PRIVATE pbxshock_lib benchmark::benchmark)
+# Per-kernel wall times through the Kokkos Tools interface (perf/kernel_timer.cpp).
+add_library(pbx_kernel_timer SHARED kernel_timer.cpp)

@@ -15,12 +15,4 @@ KOKKOS_FORCEINLINE_FUNCTION void prefetch_for_read(const void* address) {
 #endif
 }
 
-KOKKOS_FORCEINLINE_FUNCTION void prefetch_for_write(const void* address) {
-#if defined(__GNUC__) && !defined(__CUDA_ARCH__) && !defined(__HIP_DEVICE_COMPILE__)
-  __builtin_prefetch(address, 1, 3);
-#else
-  (void)address;
-#endif
-}
-
 }  // namespace pbxshock
