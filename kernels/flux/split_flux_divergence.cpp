@@ -67,7 +67,7 @@ void launch(const FluxModel& mat, Real bias, const PatchShape& shape, const Pack
     Real q[width][nvmax][LANES], f[width][nvmax][LANES], dq[width][nvmax][LANES], df[width][nvmax][LANES];
     Real speed[width][LANES];
     // A cell's primitive state, physical flux and signal speed into window slot `slot`, in
-    // three lane loops so the costly one (the EOS: a division and a cube root per cell)
+    // separate lane loops so the costly one (the EOS: a division and a cube root per cell)
     // vectorises: the branch-stress sum has run-time trip counts and stays out of it.
     auto load = [&](int slot, int n, int previous_slot) {
       // Lanes are contiguous in memory in the y and z sweeps; by pointer arithmetic the
