@@ -2,24 +2,34 @@
 // same text, so a bad deck gives one message and exit code 2 on all ranks, never a hang.
 #include <mpi.h>
 
+#include <Teuchos_XMLParameterListHelpers.hpp>
+
+#include <csignal>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/mpi_broadcast.hpp"
+#include "core/types.hpp"
+#include "input/deck_overrides.hpp"
 #include "input/deck_reader.hpp"
 #include "input/describe.hpp"
+#include "pbx_version.hpp"
 #include "run/run_config.hpp"
 #include "run/simulation.hpp"
 
 namespace {
 
 const char* usage =
-    "usage: pbxshock DECK.xml      run a deck (Teuchos ParameterList XML)\n"
+    "usage: pbxshock DECK.xml [-s Path/name=value ...]   run a deck (Teuchos ParameterList XML), with\n"
+    "                               parameters overridden from the command line (validated like the deck's)\n"
+    "       pbxshock --check DECK.xml [-s ...]   validate the deck and print it with every default filled in\n"
     "       pbxshock --describe    list every deck parameter: default, unit, allowed values, meaning\n"
     "       pbxshock --describe --markdown   the same as Markdown (docs/decks.md)\n"
+    "       pbxshock --version     version, git commit, execution space, Kokkos and MPI versions\n"
     "       pbxshock --help        this text\n"
     "Outputs go to Output/directory (default ./output). Exit codes: 0 done, 2 bad input, 3 run failed.\n"
     "Set OMP_PROC_BIND=spread OMP_PLACES=threads for OpenMP runs; run in parallel with mpirun -np N.\n";
@@ -43,19 +53,43 @@ std::string broadcast_file(const std::string& path, int rank) {
   return text;
 }
 
+std::string version_text() {
+  char mpi[MPI_MAX_LIBRARY_VERSION_STRING];
+  int len = 0;
+  MPI_Get_library_version(mpi, &len);
+  std::string mpi_line(mpi, len);
+  mpi_line = mpi_line.substr(0, mpi_line.find_first_of(",\n"));
+  std::ostringstream o;
+  o << "pbxshock " << PBX_VERSION << "\n"
+    << "git commit " << PBX_GIT_HASH << "\n"
+    << "execution space " << pbxshock::ExecSpace::name() << "\n"
+    << "Kokkos " << KOKKOS_VERSION / 10000 << "." << KOKKOS_VERSION / 100 % 100 << "." << KOKKOS_VERSION % 100 << "\n"
+    << "MPI " << mpi_line << "\n";
+  return o.str();
+}
+
 int run(int argc, char** argv, int rank, int nranks) {
   using namespace pbxshock;
   std::string deck_path;
-  bool describe = false, markdown = false;
+  std::vector<std::string> overrides;
+  bool describe = false, markdown = false, check = false;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "--help" || arg == "-h") {
       if (rank == 0) std::cout << usage;
       return 0;
     }
+    if (arg == "--version") {
+      if (rank == 0) std::cout << version_text();
+      return 0;
+    }
     if (arg == "--describe") describe = true;
     else if (arg == "--markdown") markdown = true;
-    else if (!arg.empty() && arg[0] == '-') throw InputError("unknown option " + arg + "\n" + usage);
+    else if (arg == "--check") check = true;
+    else if (arg == "-s" || arg == "--set") {
+      if (a + 1 >= argc) throw InputError(arg + ": needs Path/name=value after it");
+      overrides.push_back(argv[++a]);
+    } else if (!arg.empty() && arg[0] == '-') throw InputError("unknown option " + arg + "\n" + usage);
     else if (deck_path.empty()) deck_path = arg;
     else throw InputError("more than one deck given (" + deck_path + ", " + arg + ")");
   }
@@ -64,9 +98,21 @@ int run(int argc, char** argv, int rank, int nranks) {
     return 0;
   }
   if (deck_path.empty()) throw InputError(std::string("no deck given\n") + usage);
-  const auto user = read_deck_string(broadcast_file(deck_path, rank), deck_path);
+  auto user = read_deck_string(broadcast_file(deck_path, rank), deck_path);
+  const ListSpec schema = deck_schema();
+  for (const auto& o : overrides) apply_override(user, schema, o);
   Teuchos::ParameterList defaulted;
   const RunConfig config = read_run_config(user, &defaulted);
+  if (check) {
+    // Valid: the deck as the run would see it, every default filled in, ready to be run itself.
+    if (rank == 0) Teuchos::writeParameterListToXmlOStream(defaulted, std::cout);
+    return 0;
+  }
+  if (rank == 0 && !overrides.empty()) {
+    std::cout << "pbxshock: command-line overrides:";
+    for (const auto& o : overrides) std::cout << " " << o;
+    std::cout << std::endl;
+  }
   Kokkos::ScopeGuard kokkos(argc, argv);
   int code = 0;
   try {
@@ -91,6 +137,7 @@ int run(int argc, char** argv, int rank, int nranks) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::signal(SIGXFSZ, SIG_IGN);  // past a file-size limit a write fails (EFBIG, reported) instead of killing the run
   MPI_Init(&argc, &argv);
   int rank = 0, nranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);

@@ -34,8 +34,10 @@ inline pbxshock::InitialCondition riemann_config3() {
   return ic;
 }
 
+// `limiter`: the positivity limiter (on by default, as in a deck).
 inline Problem make_problem(int n, int patch, const pbxshock::MaterialModel& material = Problem::ideal_gas(),
-                            const pbxshock::InitialCondition& ic = riemann_config3(), double length = 1.0) {
+                            const pbxshock::InitialCondition& ic = riemann_config3(), double length = 1.0,
+                            bool limiter = true) {
   using namespace pbxshock;
   Problem pr;
   pr.material = material;
@@ -46,7 +48,10 @@ inline Problem make_problem(int n, int patch, const pbxshock::MaterialModel& mat
   m.hi = {length, length, 1};
   BoundaryConditions bc;
   pr.mesh = std::make_unique<Mesh>(m, bc, 0, 1, pr.material.vars);
-  pr.solver = std::make_unique<HydroSolver>(*pr.mesh, pr.material, SchemeParams{2.0}, 0.5);
+  SchemeParams scheme;
+  scheme.eno3_bias = 2.0;
+  scheme.positivity_limiter = limiter;
+  pr.solver = std::make_unique<HydroSolver>(*pr.mesh, pr.material, scheme, 0.5);
   RealView2 x0("x0", pr.mesh->num_local(), 3);
   auto h = Kokkos::create_mirror_view(x0);
   for (int lp = 0; lp < pr.mesh->num_local(); ++lp)

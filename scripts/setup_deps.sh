@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs everything pbxshock needs on a fresh Debian 12 machine:
 #  - Debian packages (compilers, MPI, HDF5, GoogleTest, Google Benchmark, Python plotting,
-#    and the Serial-only binary Trilinos used by the "serial" build flavour);
+#    the Serial-only binary Trilinos used by the "serial" and "sanitize" build flavours, and
+#    clang with its libFuzzer runtime for the deck fuzzer);
 #  - an OpenMP+Serial Trilinos subset (Kokkos, KokkosKernels, Teuchos, Tpetra) built from
 #    Debian's own bookworm source package into a cache prefix, reused when present.
 # Why build from source: Debian's binary Kokkos has only the Serial backend.
@@ -21,6 +22,7 @@ PKGS=(build-essential cmake dpkg-dev
       libtrilinos-kokkos-dev libtrilinos-teuchos-dev libtrilinos-tpetra-dev
       libtrilinos-epetra-dev libtrilinos-kokkos-kernels-dev
       libgtest-dev libbenchmark-dev
+      clang libclang-rt-14-dev
       python3-numpy python3-matplotlib python3-h5py)
 
 missing=()

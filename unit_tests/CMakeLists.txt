@@ -6,13 +6,17 @@ target_link_libraries(pbxshock_tests PRIVATE pbxshock_lib GTest::gtest)
 target_compile_definitions(pbxshock_tests PRIVATE
   PBX_EXECUTABLE="$<TARGET_FILE:pbxshock>"
   PBX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  PBX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  PBX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  # Everything a test writes goes under here (test_paths.hpp), never into the source tree.
+  PBX_TEST_OUTPUT_ROOT="${CMAKE_CURRENT_BINARY_DIR}/test_output")
 set(PBX_TEST_ENV "OMP_NUM_THREADS=2;OMP_PROC_BIND=spread;OMP_PLACES=threads")
 include(GoogleTest)
 gtest_discover_tests(pbxshock_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  PROPERTIES ENVIRONMENT "${PBX_TEST_ENV}"
+  PROPERTIES ENVIRONMENT "${PBX_TEST_ENV}" FIXTURES_REQUIRED pbx_source_tree
   DISCOVERY_TIMEOUT 60)
+# The check that a ctest run leaves the source tree as it found it, run after every test.
+include(${CMAKE_CURRENT_SOURCE_DIR}/source_tree_check.cmake)
 
 # --- Whole-run cross-checks through the executables (ctest fixtures) ---------------------
 add_executable(pbx_compare_patch_files compare_patch_files.cpp)
@@ -84,3 +88,24 @@ set_tests_properties(run.bad_state_exits_3 PROPERTIES TIMEOUT 60 ENVIRONMENT "${
 add_test(NAME mpi2.bad_state_exits_3 COMMAND bash -c
   "out=$(${PBX_MPIEXEC} ${PBX_MPI_FLAGS_TEXT} $<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_BINARY_DIR}/vacuum_2.xml 2>&1); code=$?; echo \"$out\" | tail -3; [ $code -eq 3 ] && [ $(echo \"$out\" | grep -c 'run failed: non-physical state in patch .* (found on rank') -eq 1 ] && [ -f ${CMAKE_CURRENT_BINARY_DIR}/vacuum_2/fields_000001.h5 ]")
 set_tests_properties(mpi2.bad_state_exits_3 PROPERTIES TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1")
+# The same vacuum-forming deck with the positivity limiter switched back on (a command-line
+# override): it finishes, with positive density and pressure everywhere.
+add_test(NAME run.vacuum_finishes_with_the_limiter COMMAND bash -c
+  "$<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_BINARY_DIR}/vacuum_1.xml -s Numerics/positivity_limiter=true -s Output/directory=${CMAKE_CURRENT_BINARY_DIR}/vacuum_limited 2>&1 | tail -2; test \${PIPESTATUS[0]} -eq 0")
+set_tests_properties(run.vacuum_finishes_with_the_limiter PROPERTIES TIMEOUT 120 ENVIRONMENT "${PBX_TEST_ENV}")
+# Runs that fail cleanly (issue 8): I/O failures mid-run (a file-size limit, a vanished output
+# directory) stop with exit code 3 and a message naming the file, leaving checkpoints that
+# restart bit for bit; random SIGKILLs never cost the run its last checkpoint; a failed
+# allocation during setup gives exit code 2; the same on 2 ranks. Scripts: unit_tests/scripts/,
+# each writing only under its folder of the build tree.
+foreach(script io_file_size_limit io_vanished_directory kill_restart setup_out_of_memory mpi2_failures)
+  add_test(NAME robust.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/${script}.sh
+           $<TARGET_FILE:pbxshock> $<TARGET_FILE:pbx_compare_patch_files>
+           ${CMAKE_CURRENT_BINARY_DIR}/test_output/robust_${script} ${PBX_MPIEXEC})
+  set_tests_properties(robust.${script} PROPERTIES TIMEOUT 300 ENVIRONMENT "${PBX_TEST_ENV}")
+endforeach()
+# The estimate against the allocations of a rank holding half the patches, and the rest of
+# test_preflight/test_io_failure, on 2 ranks.
+add_test(NAME mpi2.preflight_tests COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock_tests>
+         --gtest_filter=MemoryEstimate.*:Preflight.*:IoFailure.*:DefaultedDeck.*)
+set_tests_properties(mpi2.preflight_tests PROPERTIES TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")

@@ -1,5 +1,5 @@
-// Helpers for tests that run whole problems in-process: build a deck from text, run it, and
-// pull the output fields of a 1D or 2D run back as plain arrays.
+// Helpers for tests that run whole problems in-process: run a deck (deck_builder.hpp, or a
+// shipped one), and pull the output fields of a run back as plain arrays.
 #pragma once
 #include <mpi.h>
 
@@ -10,8 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "input/deck_reader.hpp"
+#include "core/error.hpp"
 #include "core/variables.hpp"
+#include "deck_builder.hpp"
+#include "input/deck_reader.hpp"
 #include "output/derived_fields.hpp"
 #include "run/run_config.hpp"
 #include "run/simulation.hpp"
@@ -40,9 +42,10 @@ inline CellSamples samples(pbxshock::Simulation& sim, int field) {
   return out;
 }
 
-// Runs a deck given as XML text; output goes to `dir`. Returns the simulation for inspection.
-inline std::unique_ptr<pbxshock::Simulation> run_deck(const std::string& xml, std::ostream& log) {
-  const auto user = pbxshock::read_deck_string(xml, "test deck");
+// Runs a deck given as a parameter list (e.g. a shipped deck with overrides), as the
+// executable would after reading it. Returns the simulation for inspection; throws what the
+// run throws (InputError, RunError: core/error.hpp).
+inline std::unique_ptr<pbxshock::Simulation> run_deck_list(const Teuchos::ParameterList& user, std::ostream& log) {
   Teuchos::ParameterList defaulted;
   const auto config = pbxshock::read_run_config(user, &defaulted);
   auto sim = std::make_unique<pbxshock::Simulation>(config, defaulted, log);
@@ -50,13 +53,9 @@ inline std::unique_ptr<pbxshock::Simulation> run_deck(const std::string& xml, st
   return sim;
 }
 
-// Runs a deck already read into a parameter list (e.g. a shipped deck with overrides).
-inline std::unique_ptr<pbxshock::Simulation> run_deck_list(const Teuchos::ParameterList& user, std::ostream& log) {
-  Teuchos::ParameterList defaulted;
-  const auto config = pbxshock::read_run_config(user, &defaulted);
-  auto sim = std::make_unique<pbxshock::Simulation>(config, defaulted, log);
-  sim->run();
-  return sim;
+// Runs a deck made with the deck builder.
+inline std::unique_ptr<pbxshock::Simulation> run_deck(const DeckBuilder& deck, std::ostream& log) {
+  return run_deck_list(deck.list(), log);
 }
 
 // A deck shipped under inputs/, read as a user would give it.
@@ -143,10 +142,6 @@ inline double global_sum(double v) {
   double s = 0;
   MPI_Allreduce(&v, &s, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   return s;
-}
-
-inline std::string param(const std::string& name, const std::string& type, const std::string& value) {
-  return "<Parameter name=\"" + name + "\" type=\"" + type + "\" value=\"" + value + "\"/>";
 }
 
 }  // namespace testing_helpers

@@ -12,24 +12,21 @@
 #include "exact_riemann.hpp"
 #include "run_helpers.hpp"
 
-using testing_helpers::param;
-
 namespace {
 
-std::string piston_deck(const std::string& dir, const std::string& x_low, double piston_speed, double gas_velocity) {
-  std::ostringstream d;
-  d << "<ParameterList name=\"pbxshock\">"
-    << "<ParameterList name=\"Time\">" << param("end_time", "double", "0.3") << "</ParameterList>"
-    << "<ParameterList name=\"Mesh\">" << param("dimensions", "int", "1") << param("cells_x", "int", "400")
-    << param("patch_cells_x", "int", "25") << "</ParameterList>"
-    << "<ParameterList name=\"Boundary\">" << param("x_low", "string", x_low)
-    << param("piston_speed", "double", std::to_string(piston_speed)) << "</ParameterList>"
-    << "<ParameterList name=\"Initial Condition\"><ParameterList name=\"Uniform\">" << param("density", "double", "1")
-    << param("velocity_x", "double", std::to_string(gas_velocity)) << param("pressure", "double", "1")
-    << "</ParameterList></ParameterList>"
-    << "<ParameterList name=\"Output\">" << param("directory", "string", dir) << param("progress_every", "int", "100000")
-    << "</ParameterList></ParameterList>";
-  return d.str();
+testing_helpers::DeckBuilder piston_deck(const std::string& dir, const std::string& x_low, double piston_speed,
+                                         double gas_velocity) {
+  return testing_helpers::small_deck(dir)
+      .set("Time/end_time", 0.3)
+      .set("Mesh/dimensions", 1)
+      .set("Mesh/cells_x", 400)
+      .erase("Mesh/cells_y")
+      .set("Mesh/patch_cells_x", 25)
+      .set("Boundary/x_low", x_low)
+      .set("Boundary/piston_speed", piston_speed)
+      .set("Initial Condition/Uniform/density", 1.0)
+      .set("Initial Condition/Uniform/velocity_x", gas_velocity)
+      .set("Initial Condition/Uniform/pressure", 1.0);
 }
 
 // Mean of field over cells with x in [a, b] (this rank's cells, summed over ranks).
@@ -69,19 +66,21 @@ TEST(Boundaries, PistonAndReflectingWallMatchRankineHugoniot) {
 
 TEST(Boundaries, SodAlongZIn3D) {
   // 4 x 4 x 400 cells, outflow on the sides: every column is a Sod tube along z.
-  std::ostringstream d;
-  d << "<ParameterList name=\"pbxshock\">"
-    << "<ParameterList name=\"Time\">" << param("end_time", "double", "0.2") << "</ParameterList>"
-    << "<ParameterList name=\"Mesh\">" << param("dimensions", "int", "3") << param("cells_x", "int", "4")
-    << param("cells_y", "int", "4") << param("cells_z", "int", "400") << param("patch_cells_x", "int", "4")
-    << param("patch_cells_y", "int", "4") << param("patch_cells_z", "int", "40") << param("x_max", "double", "0.01")
-    << param("y_max", "double", "0.01") << "</ParameterList>"
-    << "<ParameterList name=\"Initial Condition\">" << param("type", "string", "shock_tube")
-    << "<ParameterList name=\"Shock Tube\">" << param("direction", "string", "z") << "</ParameterList></ParameterList>"
-    << "<ParameterList name=\"Output\">" << param("directory", "string", "sod_3d") << param("progress_every", "int", "100000")
-    << "</ParameterList></ParameterList>";
+  const auto deck = testing_helpers::small_deck("sod_3d")
+                        .set("Time/end_time", 0.2)
+                        .set("Mesh/dimensions", 3)
+                        .set("Mesh/cells_x", 4)
+                        .set("Mesh/cells_y", 4)
+                        .set("Mesh/cells_z", 400)
+                        .set("Mesh/patch_cells_x", 4)
+                        .set("Mesh/patch_cells_y", 4)
+                        .set("Mesh/patch_cells_z", 40)
+                        .set("Mesh/x_max", 0.01)
+                        .set("Mesh/y_max", 0.01)
+                        .set("Initial Condition/type", "shock_tube")
+                        .set("Initial Condition/Shock Tube/direction", "z");
   std::ostringstream log;
-  auto sim = testing_helpers::run_deck(d.str(), log);
+  auto sim = testing_helpers::run_deck(deck, log);
   const exact::RiemannSolution exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4, 0.0);
   auto h = sim->host_output_fields();
   const auto& s = sim->mesh().shape();

@@ -11,29 +11,28 @@
 
 #include "run_helpers.hpp"
 
-using testing_helpers::param;
-
 TEST(Conduction, SineModeDecaysAtTheDiffusionRate) {
   const double L = 1e-4, rho = 1190, cv = 2076, k = 1000, amplitude = 10, kappa = k / (rho * cv);
   const double wave = 2 * M_PI / L, rate = kappa * wave * wave, t_end = 0.5 / rate;
   // The initial state: uniform density, T = 300 + 10 sin(2 pi x / L), set through a
   // two-stage trick: a Uniform IC at 300 K, then the energy of each cell is adjusted here.
-  std::ostringstream d;
-  d << "<ParameterList name=\"pbxshock\">"
-    << "<ParameterList name=\"Time\">" << param("end_time", "double", pbxshock::number_text(t_end)) << "</ParameterList>"
-    << "<ParameterList name=\"Mesh\">" << param("dimensions", "int", "1") << param("cells_x", "int", "128")
-    << param("patch_cells_x", "int", "16") << param("x_max", "double", pbxshock::number_text(L)) << "</ParameterList>"
-    << "<ParameterList name=\"Boundary\">" << param("x_low", "string", "periodic") << param("x_high", "string", "periodic") << "</ParameterList>"
-    << "<ParameterList name=\"Material\">" << param("eos", "string", "us_up") << param("cv", "double", pbxshock::number_text(cv))
-    << param("conductivity", "double", pbxshock::number_text(k))
-    << "<ParameterList name=\"Us-Up\">" << param("Gamma0", "double", "0") << "</ParameterList></ParameterList>"
-    << "<ParameterList name=\"Initial Condition\"><ParameterList name=\"Uniform\">" << param("density", "double", "1190")
-    << param("temperature", "double", "300") << "</ParameterList></ParameterList>"
-    << "<ParameterList name=\"Output\">" << param("directory", "string", "conduction_sine") << param("progress_every", "int", "100000")
-    << "</ParameterList></ParameterList>";
-  const auto user = pbxshock::read_deck_string(d.str(), "conduction deck");
+  const auto deck = testing_helpers::small_deck("conduction_sine")
+                        .set("Time/end_time", t_end)
+                        .set("Mesh/dimensions", 1)
+                        .set("Mesh/cells_x", 128)
+                        .erase("Mesh/cells_y")
+                        .set("Mesh/patch_cells_x", 16)
+                        .set("Mesh/x_max", L)
+                        .set("Boundary/x_low", "periodic")
+                        .set("Boundary/x_high", "periodic")
+                        .set("Material/eos", "us_up")
+                        .set("Material/cv", cv)
+                        .set("Material/conductivity", k)
+                        .set("Material/Us-Up/Gamma0", 0.0)
+                        .set("Initial Condition/Uniform/density", 1190.0)
+                        .set("Initial Condition/Uniform/temperature", 300.0);
   Teuchos::ParameterList defaulted;
-  const auto config = pbxshock::read_run_config(user, &defaulted);
+  const auto config = pbxshock::read_run_config(deck.list(), &defaulted);
   std::ostringstream log;
   pbxshock::Simulation sim(config, defaulted, log);
   {

@@ -10,37 +10,45 @@
 
 #include "core/variables.hpp"
 #include "run_helpers.hpp"
+#include "test_paths.hpp"
 
-using testing_helpers::param;
+using testing_helpers::test_output_path;
 
 namespace {
 
-std::string periodic_blast_deck(const std::string& dir, const std::string& extra_output) {
+testing_helpers::DeckBuilder periodic_blast_deck(const std::string& dir) {
   // Quadrants with an off-centre high-pressure corner make a flow with shocks in x and y.
-  std::ostringstream d;
-  d << "<ParameterList name=\"pbxshock\">"
-    << "<ParameterList name=\"Time\">" << param("end_time", "double", "0.15") << "</ParameterList>"
-    << "<ParameterList name=\"Mesh\">" << param("cells_x", "int", "48") << param("cells_y", "int", "32")
-    << param("patch_cells_x", "int", "16") << param("patch_cells_y", "int", "16") << "</ParameterList>"
-    << "<ParameterList name=\"Boundary\">" << param("x_low", "string", "periodic") << param("x_high", "string", "periodic")
-    << param("y_low", "string", "periodic") << param("y_high", "string", "periodic") << "</ParameterList>"
-    << "<ParameterList name=\"Initial Condition\">" << param("type", "string", "quadrants")
-    << "<ParameterList name=\"Quadrants\">" << param("x_split", "double", "0.37") << param("y_split", "double", "0.61")
-    << param("NE_density", "double", "1.5") << param("NE_pressure", "double", "1.5") << param("NE_velocity_x", "double", "0.3")
-    << param("NW_density", "double", "0.5") << param("NW_pressure", "double", "0.3") << param("NW_velocity_y", "double", "-0.2")
-    << param("SW_density", "double", "0.2") << param("SW_pressure", "double", "0.1")
-    << param("SE_density", "double", "1.0") << param("SE_pressure", "double", "2.0") << "</ParameterList></ParameterList>"
-    << "<ParameterList name=\"Output\">" << param("directory", "string", dir) << param("progress_every", "int", "100000")
-    << extra_output << "</ParameterList></ParameterList>";
-  return d.str();
+  return testing_helpers::small_deck(dir)
+      .set("Time/end_time", 0.15)
+      .set("Mesh/cells_x", 48)
+      .set("Mesh/cells_y", 32)
+      .set("Mesh/patch_cells_x", 16)
+      .set("Mesh/patch_cells_y", 16)
+      .set("Boundary/x_low", "periodic")
+      .set("Boundary/x_high", "periodic")
+      .set("Boundary/y_low", "periodic")
+      .set("Boundary/y_high", "periodic")
+      .set("Initial Condition/type", "quadrants")
+      .set("Initial Condition/Quadrants/x_split", 0.37)
+      .set("Initial Condition/Quadrants/y_split", 0.61)
+      .set("Initial Condition/Quadrants/NE_density", 1.5)
+      .set("Initial Condition/Quadrants/NE_pressure", 1.5)
+      .set("Initial Condition/Quadrants/NE_velocity_x", 0.3)
+      .set("Initial Condition/Quadrants/NW_density", 0.5)
+      .set("Initial Condition/Quadrants/NW_pressure", 0.3)
+      .set("Initial Condition/Quadrants/NW_velocity_y", -0.2)
+      .set("Initial Condition/Quadrants/SW_density", 0.2)
+      .set("Initial Condition/Quadrants/SW_pressure", 0.1)
+      .set("Initial Condition/Quadrants/SE_density", 1.0)
+      .set("Initial Condition/Quadrants/SE_pressure", 2.0);
 }
 
 }  // namespace
 
 TEST(Conservation, PeriodicRunConservesToRoundOff) {
   std::ostringstream log;
-  testing_helpers::run_deck(periodic_blast_deck("conservation", ""), log);
-  const auto rows = testing_helpers::csv_rows("conservation/history.csv");
+  testing_helpers::run_deck(periodic_blast_deck("conservation"), log);
+  const auto rows = testing_helpers::csv_rows(test_output_path("conservation/history.csv"));
   ASSERT_GT(rows.size(), 20u);
   // Columns: step, time, dt, mass, mom_x, mom_y, mom_z, energy. Sums of ~1500 cells of O(1)
   // values: round-off is ~1e-13 relative per step; allow 1e-12 over the run.
@@ -58,12 +66,13 @@ TEST(Conservation, PeriodicRunConservesToRoundOff) {
 
 TEST(Restart, BitForBitWithUninterruptedRun) {
   std::ostringstream log;
-  auto full = testing_helpers::run_deck(periodic_blast_deck("restart_full", param("checkpoint_every", "int", "20")), log);
+  auto full = testing_helpers::run_deck(periodic_blast_deck("restart_full").set("Output/checkpoint_every", 20), log);
   const auto reference = testing_helpers::conserved_interior(*full);
   const long steps = full->clock().step;
   ASSERT_GT(steps, 25);
   auto resumed = testing_helpers::run_deck(
-      periodic_blast_deck("restart_full", param("restart_from", "string", "restart_full/checkpoint_000020.h5")), log);
+      periodic_blast_deck("restart_full").set("Output/restart_from", test_output_path("restart_full/checkpoint_000020.h5")),
+      log);
   EXPECT_EQ(resumed->clock().step, steps);
   EXPECT_EQ(resumed->clock().time, full->clock().time);
   const auto again = testing_helpers::conserved_interior(*resumed);
@@ -72,7 +81,7 @@ TEST(Restart, BitForBitWithUninterruptedRun) {
   for (size_t n = 0; n < again.size(); ++n) differ += again[n] != reference[n];
   EXPECT_EQ(differ, 0) << "cells differing after restart";
   // The history was cut back to step 20 and continued: one row per step, no duplicates.
-  const auto rows = testing_helpers::csv_rows("restart_full/history.csv");
+  const auto rows = testing_helpers::csv_rows(test_output_path("restart_full/history.csv"));
   ASSERT_EQ(long(rows.size()), steps + 1);
   for (long n = 0; n <= steps; ++n) EXPECT_EQ(long(rows[n][0]), n);
 }

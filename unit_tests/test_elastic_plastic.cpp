@@ -12,6 +12,7 @@
 
 #include "material_fixtures.hpp"
 #include "run_helpers.hpp"
+#include "test_paths.hpp"
 #include "stress/stress_update.hpp"
 
 using namespace pbxshock;
@@ -44,7 +45,7 @@ TEST(ElasticPlastic, PistonMatchesExactPack) {
   const size_t k_pre = size_t(std::lround(0.0072 / 5e-6));  // x = 7.2 mm: between the waves
   ASSERT_NEAR(ref.x[k_pre], 0.0072, 1e-9);
   auto deck = testing_helpers::shipped_deck("inputs/verification/ep_piston.xml");
-  deck.sublist("Output").set("directory", std::string("ep_piston_test"));
+  deck.sublist("Output").set("directory", testing_helpers::test_output_path("ep_piston_test"));
   std::ostringstream log;
   auto sim = testing_helpers::run_deck_list(deck, log);
   ASSERT_NEAR(sim->clock().time, t, 1e-15);

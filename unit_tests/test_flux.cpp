@@ -12,7 +12,6 @@
 #include "run_helpers.hpp"
 
 using namespace pbxshock;
-using testing_helpers::param;
 
 TEST(EulerFlux, HandValues) {
   // rho = 2, u = (3, -1, 0.5), p = 5, gamma = 1.4: E = p/(gamma-1) + rho|u|^2/2 = 12.5 + 10.25.
@@ -84,20 +83,22 @@ TEST(EulerFlux, SplitEno3IsConsistent) {
 TEST(EulerFlux, UniformFlowStaysUniformAcrossPatches) {
   // Periodic 2D uniform flow with velocity (0.7, -0.4): every face flux is the same, so the
   // state must not change anywhere, patch boundaries included.
-  std::ostringstream d;
-  d << "<ParameterList name=\"pbxshock\">"
-    << "<ParameterList name=\"Time\">" << param("end_time", "double", "0.2") << "</ParameterList>"
-    << "<ParameterList name=\"Mesh\">" << param("cells_x", "int", "24") << param("cells_y", "int", "16")
-    << param("patch_cells_x", "int", "8") << param("patch_cells_y", "int", "8") << "</ParameterList>"
-    << "<ParameterList name=\"Boundary\">" << param("x_low", "string", "periodic") << param("x_high", "string", "periodic")
-    << param("y_low", "string", "periodic") << param("y_high", "string", "periodic") << "</ParameterList>"
-    << "<ParameterList name=\"Initial Condition\"><ParameterList name=\"Uniform\">" << param("density", "double", "1.3")
-    << param("velocity_x", "double", "0.7") << param("velocity_y", "double", "-0.4") << param("pressure", "double", "2.0")
-    << "</ParameterList></ParameterList>"
-    << "<ParameterList name=\"Output\">" << param("directory", "string", "uniform_flow") << param("progress_every", "int", "100000")
-    << "</ParameterList></ParameterList>";
+  const auto deck = testing_helpers::small_deck("uniform_flow")
+                        .set("Time/end_time", 0.2)
+                        .set("Mesh/cells_x", 24)
+                        .set("Mesh/cells_y", 16)
+                        .set("Mesh/patch_cells_x", 8)
+                        .set("Mesh/patch_cells_y", 8)
+                        .set("Boundary/x_low", "periodic")
+                        .set("Boundary/x_high", "periodic")
+                        .set("Boundary/y_low", "periodic")
+                        .set("Boundary/y_high", "periodic")
+                        .set("Initial Condition/Uniform/density", 1.3)
+                        .set("Initial Condition/Uniform/velocity_x", 0.7)
+                        .set("Initial Condition/Uniform/velocity_y", -0.4)
+                        .set("Initial Condition/Uniform/pressure", 2.0);
   std::ostringstream log;
-  auto sim = testing_helpers::run_deck(d.str(), log);
+  auto sim = testing_helpers::run_deck(deck, log);
   ASSERT_GT(sim->clock().step, 5);
   for (int field : {0, 1, 2, 4}) {
     const double expect[5] = {1.3, 0.7, -0.4, 0, 2.0};

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "run_helpers.hpp"
+#include "test_paths.hpp"
 
 using namespace pbxshock;
 
@@ -65,7 +66,8 @@ TEST_P(Hugoniot, ShockMatchesRankineHugoniot) {
   for (int n = 0; n < 2; ++n) {
     const double tn = n == 0 ? 0.5 * t : t;
     deck.sublist("Time").set("end_time", tn);
-    deck.sublist("Output").set("directory", std::string("hugoniot_") + c.deck + "_" + std::to_string(int(c.up)) + "_" + std::to_string(n));
+    deck.sublist("Output").set("directory", testing_helpers::test_output_path(std::string("hugoniot_") + c.deck + "_" +
+                                                                             std::to_string(int(c.up)) + "_" + std::to_string(n)));
     sim = testing_helpers::run_deck_list(deck, log);
     front[n] = testing_helpers::front_position(*sim, "density", 0.5 * (rho0 + rh.rho), true);
   }

@@ -11,62 +11,65 @@
 
 #include "core/variables.hpp"
 #include "run_helpers.hpp"
+#include "test_paths.hpp"
 
-using testing_helpers::param;
+using testing_helpers::test_output_path;
 
 namespace {
 
-std::string small_deck(const std::string& dir, const std::string& time_extra, const std::string& output_extra,
-                       const std::string& probes = "") {
-  std::ostringstream d;
-  d << "<ParameterList name=\"pbxshock\">"
-    << "<ParameterList name=\"Time\">" << param("end_time", "double", "0.1") << time_extra << "</ParameterList>"
-    << "<ParameterList name=\"Mesh\">" << param("cells_x", "int", "32") << param("cells_y", "int", "32")
-    << param("patch_cells_x", "int", "16") << param("patch_cells_y", "int", "16") << "</ParameterList>"
-    << "<ParameterList name=\"Initial Condition\">" << param("type", "string", "quadrants")
-    << "<ParameterList name=\"Quadrants\">" << param("NE_density", "double", "1.5") << param("NE_pressure", "double", "1.5")
-    << param("SW_density", "double", "0.3") << param("SW_pressure", "double", "0.2") << "</ParameterList></ParameterList>"
-    << "<ParameterList name=\"Output\">" << param("directory", "string", dir) << param("progress_every", "int", "100000")
-    << output_extra << "</ParameterList>" << probes << "</ParameterList>";
-  return d.str();
+testing_helpers::DeckBuilder quadrants_deck(const std::string& dir) {
+  return testing_helpers::small_deck(dir)
+      .set("Time/end_time", 0.1)
+      .set("Mesh/patch_cells_x", 16)
+      .set("Mesh/patch_cells_y", 16)
+      .set("Initial Condition/type", "quadrants")
+      .set("Initial Condition/Quadrants/NE_density", 1.5)
+      .set("Initial Condition/Quadrants/NE_pressure", 1.5)
+      .set("Initial Condition/Quadrants/SW_density", 0.3)
+      .set("Initial Condition/Quadrants/SW_pressure", 0.2);
 }
 
 }  // namespace
 
 TEST(Outputs, WallClockStopLeavesACheckpointThatResumes) {
   std::ostringstream log;
-  auto full = testing_helpers::run_deck(small_deck("wall_full", "", ""), log);
+  auto full = testing_helpers::run_deck(quadrants_deck("wall_full"), log);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  if (rank == 0) std::filesystem::remove_all("wall_cut");  // one rank: the others would race it
+  if (rank == 0) std::filesystem::remove_all(test_output_path("wall_cut"));  // one rank: the others would race it
   MPI_Barrier(MPI_COMM_WORLD);
   // A wall-clock budget far below one step: the run stops at its first check, at step 0.
-  auto cut = testing_helpers::run_deck(small_deck("wall_cut", param("max_wall_seconds", "double", "1e-9"), ""), log);
+  auto cut = testing_helpers::run_deck(quadrants_deck("wall_cut").set("Time/max_wall_seconds", 1e-9), log);
   EXPECT_LT(cut->clock().step, full->clock().step);
   EXPECT_LT(cut->clock().time, 0.1);
-  char name[64];
-  std::snprintf(name, sizeof(name), "wall_cut/checkpoint_%06ld.h5", cut->clock().step);
+  char file[48];
+  std::snprintf(file, sizeof(file), "checkpoint_%06ld.h5", cut->clock().step);
+  const std::string name = test_output_path("wall_cut/" + std::string(file));
   ASSERT_TRUE(std::filesystem::exists(name)) << name;
-  auto resumed = testing_helpers::run_deck(small_deck("wall_cut", "", param("restart_from", "string", name)), log);
+  auto resumed = testing_helpers::run_deck(quadrants_deck("wall_cut").set("Output/restart_from", name), log);
   EXPECT_EQ(resumed->clock().step, full->clock().step);
   EXPECT_EQ(testing_helpers::conserved_interior(*resumed), testing_helpers::conserved_interior(*full));
 }
 
 TEST(Outputs, ProbeSamplesEqualTheFieldValues) {
   // A probe along y = 0.7 from x = 0 to 1 with 32 points: point n lies in cell (n, 22).
-  const std::string probes = "<ParameterList name=\"Probes\"><ParameterList name=\"row\">" + param("start_y", "double", "0.71") +
-                             param("end_x", "double", "0.984375") + param("end_y", "double", "0.71") +
-                             param("points", "int", "32") + param("every", "int", "5") + "</ParameterList></ParameterList>";
+  const auto deck = quadrants_deck("probe_check")
+                        .set("Probes/row/start_y", 0.71)
+                        .set("Probes/row/end_x", 0.984375)
+                        .set("Probes/row/end_y", 0.71)
+                        .set("Probes/row/points", 32)
+                        .set("Probes/row/every", 5);
   std::ostringstream log;
-  auto sim = testing_helpers::run_deck(small_deck("probe_check", "", "", probes), log);
+  auto sim = testing_helpers::run_deck(deck, log);
   const long steps = sim->clock().step;
+  const std::string csv = test_output_path("probe_check/probe_row.csv");
   {
-    std::ifstream in("probe_check/probe_row.csv");
+    std::ifstream in(csv);
     std::string header;
     std::getline(in, header);
     EXPECT_EQ(header.rfind("step,time,s,x,y,z,density,", 0), 0u) << header;
   }
-  const auto rows = testing_helpers::csv_rows("probe_check/probe_row.csv");
+  const auto rows = testing_helpers::csv_rows(csv);
   const long samples = steps / 5 + 1;  // step 0 and every 5th step
   ASSERT_EQ(long(rows.size()), samples * 32);
   if (steps % 5 != 0) GTEST_SKIP() << "the last step is not a sampling step";

@@ -9,8 +9,6 @@
 #include "exact_riemann.hpp"
 #include "run_helpers.hpp"
 
-using testing_helpers::param;
-
 namespace {
 
 struct TubeCase {
@@ -19,23 +17,23 @@ struct TubeCase {
   exact::State left, right;
 };
 
-std::string tube_deck(const TubeCase& c, int cells, const std::string& dir) {
-  std::ostringstream d;
-  d.precision(17);
-  d << "<ParameterList name=\"pbxshock\">"
-    << "<ParameterList name=\"Time\">" << param("end_time", "double", std::to_string(c.end_time)) << "</ParameterList>"
-    << "<ParameterList name=\"Mesh\">" << param("dimensions", "int", "1") << param("cells_x", "int", std::to_string(cells))
-    << param("patch_cells_x", "int", "20") << param("x_max", "double", std::to_string(c.length)) << "</ParameterList>"
-    << "<ParameterList name=\"Material\">" << param("eos", "string", c.eos) << param("gamma", "double", std::to_string(c.gamma))
-    << param("p_inf", "double", std::to_string(c.p_inf)) << "</ParameterList>"
-    << "<ParameterList name=\"Initial Condition\">" << param("type", "string", "shock_tube")
-    << "<ParameterList name=\"Shock Tube\">" << param("position", "double", std::to_string(0.5 * c.length))
-    << param("low_density", "double", std::to_string(c.left.rho)) << param("low_pressure", "double", std::to_string(c.left.p))
-    << param("high_density", "double", std::to_string(c.right.rho)) << param("high_pressure", "double", std::to_string(c.right.p))
-    << "</ParameterList></ParameterList>"
-    << "<ParameterList name=\"Output\">" << param("directory", "string", dir) << param("progress_every", "int", "100000")
-    << "</ParameterList></ParameterList>";
-  return d.str();
+testing_helpers::DeckBuilder tube_deck(const TubeCase& c, int cells, const std::string& dir) {
+  return testing_helpers::small_deck(dir)
+      .set("Time/end_time", c.end_time)
+      .set("Mesh/dimensions", 1)
+      .set("Mesh/cells_x", cells)
+      .erase("Mesh/cells_y")
+      .set("Mesh/patch_cells_x", 20)
+      .set("Mesh/x_max", c.length)
+      .set("Material/eos", c.eos)
+      .set("Material/gamma", c.gamma)
+      .set("Material/p_inf", c.p_inf)
+      .set("Initial Condition/type", "shock_tube")
+      .set("Initial Condition/Shock Tube/position", 0.5 * c.length)
+      .set("Initial Condition/Shock Tube/low_density", c.left.rho)
+      .set("Initial Condition/Shock Tube/low_pressure", c.left.p)
+      .set("Initial Condition/Shock Tube/high_density", c.right.rho)
+      .set("Initial Condition/Shock Tube/high_pressure", c.right.p);
 }
 
 // L1 norm of the density error, normalised by the domain length.

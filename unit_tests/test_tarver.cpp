@@ -19,6 +19,7 @@
 #include "chemistry/rkf45_cell.hpp"
 #include "core/error.hpp"
 #include "run_helpers.hpp"
+#include "test_paths.hpp"
 #include "solver/hmx_thermal_table.hpp"
 
 using namespace pbxshock;
@@ -206,10 +207,10 @@ TEST(Tarver, AdiabaticExplosionThroughTheSolver) {
   const Reference ref;
   const double t_ref = ref.runaway_time(1000.0, 0.05);
   auto deck = testing_helpers::shipped_deck("inputs/verification/adiabatic_explosion.xml");
-  deck.sublist("Output").set("directory", std::string("adiabatic_explosion_test"));
+  deck.sublist("Output").set("directory", testing_helpers::test_output_path("adiabatic_explosion_test"));
   std::ostringstream log;
   auto sim = testing_helpers::run_deck_list(deck, log);
-  const auto rows = testing_helpers::csv_rows("adiabatic_explosion_test/history.csv");
+  const auto rows = testing_helpers::csv_rows(testing_helpers::test_output_path("adiabatic_explosion_test/history.csv"));
   ASSERT_GT(rows.size(), 1000u);
   // Columns: step,time,dt,mass,momentum_x,momentum_y,momentum_z,energy,final_gas_mass,max_temperature
   double t_run = -1, F_prev = 0;
@@ -233,7 +234,7 @@ TEST(Tarver, NonConvergingCellIsReportedNotHidden) {
   auto deck = testing_helpers::shipped_deck("inputs/verification/adiabatic_explosion.xml");
   deck.sublist("Material").sublist("Tarver").set("max_substeps", 1);
   deck.sublist("Initial Condition").sublist("Uniform").set("temperature", 1500.0);
-  deck.sublist("Output").set("directory", std::string("chemistry_failure_test"));
+  deck.sublist("Output").set("directory", testing_helpers::test_output_path("chemistry_failure_test"));
   std::ostringstream log;
   try {
     testing_helpers::run_deck_list(deck, log);
@@ -245,6 +246,6 @@ TEST(Tarver, NonConvergingCellIsReportedNotHidden) {
     EXPECT_NE(m.find("RKF45 substeps (limit 1)"), std::string::npos) << m;
     EXPECT_NE(m.find("T 1500 K"), std::string::npos) << m;
     EXPECT_NE(m.find("at step 0"), std::string::npos) << m;
-    EXPECT_TRUE(std::filesystem::exists("chemistry_failure_test/fields_000001.h5"));
+    EXPECT_TRUE(std::filesystem::exists(testing_helpers::test_output_path("chemistry_failure_test/fields_000001.h5")));
   }
 }

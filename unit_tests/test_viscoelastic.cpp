@@ -12,6 +12,7 @@
 
 #include "material_fixtures.hpp"
 #include "run_helpers.hpp"
+#include "test_paths.hpp"
 #include "solver/maxwell_spectrum.hpp"
 #include "stress/stress_rate.hpp"
 
@@ -138,7 +139,7 @@ TEST(Maxwell, LumpedMatchesFullOnAShock) {
   for (int lumped = 0; lumped < 2; ++lumped) {
     auto deck = testing_helpers::shipped_deck("inputs/verification/maxwell_shock.xml");
     deck.sublist("Material").sublist("Maxwell").set("lumping", lumped == 1);
-    deck.sublist("Output").set("directory", std::string("maxwell_shock_") + (lumped ? "lumped" : "full"));
+    deck.sublist("Output").set("directory", testing_helpers::test_output_path(std::string("maxwell_shock_") + (lumped ? "lumped" : "full")));
     run[lumped] = testing_helpers::run_deck_list(deck, log);
   }
   EXPECT_EQ(run[0]->solver().material().strength.n_branches, 23);

@@ -8,8 +8,6 @@
 
 #include "run_helpers.hpp"
 
-using testing_helpers::param;
-
 namespace {
 
 double exact_density(double x, double y, double t) {
@@ -25,20 +23,21 @@ double exact_density(double x, double y, double t) {
 }
 
 double vortex_l1(int cells, double end_time) {
-  std::ostringstream d;
-  const std::string n = std::to_string(cells);
-  d << "<ParameterList name=\"pbxshock\">"
-    << "<ParameterList name=\"Time\">" << param("end_time", "double", std::to_string(end_time)) << "</ParameterList>"
-    << "<ParameterList name=\"Mesh\">" << param("cells_x", "int", n) << param("cells_y", "int", n)
-    << param("patch_cells_x", "int", std::to_string(cells / 4)) << param("patch_cells_y", "int", std::to_string(cells / 4))
-    << param("x_max", "double", "10") << param("y_max", "double", "10") << "</ParameterList>"
-    << "<ParameterList name=\"Boundary\">" << param("x_low", "string", "periodic") << param("x_high", "string", "periodic")
-    << param("y_low", "string", "periodic") << param("y_high", "string", "periodic") << "</ParameterList>"
-    << "<ParameterList name=\"Initial Condition\">" << param("type", "string", "isentropic_vortex") << "</ParameterList>"
-    << "<ParameterList name=\"Output\">" << param("directory", "string", "vortex_" + n)
-    << param("progress_every", "int", "100000") << "</ParameterList></ParameterList>";
+  const auto deck = testing_helpers::small_deck("vortex_" + std::to_string(cells))
+                        .set("Time/end_time", end_time)
+                        .set("Mesh/cells_x", cells)
+                        .set("Mesh/cells_y", cells)
+                        .set("Mesh/patch_cells_x", cells / 4)
+                        .set("Mesh/patch_cells_y", cells / 4)
+                        .set("Mesh/x_max", 10.0)
+                        .set("Mesh/y_max", 10.0)
+                        .set("Boundary/x_low", "periodic")
+                        .set("Boundary/x_high", "periodic")
+                        .set("Boundary/y_low", "periodic")
+                        .set("Boundary/y_high", "periodic")
+                        .set("Initial Condition/type", "isentropic_vortex");
   std::ostringstream log;
-  auto sim = testing_helpers::run_deck(d.str(), log);
+  auto sim = testing_helpers::run_deck(deck, log);
   const auto s = testing_helpers::samples(*sim, 0);
   const double area = 100.0 / (double(cells) * cells);
   double l1 = 0;

@@ -9,6 +9,7 @@
 #include "core/prefetch.hpp"
 #include "core/variables.hpp"
 #include "flux/material_flux.hpp"
+#include "flux/positivity_limiter.hpp"
 #include "recon/eno3.hpp"
 
 namespace pbxshock {
@@ -39,8 +40,8 @@ IndexBox pencil_starts(int np, const PatchShape& s, int dir, int lanes) {
 // 1.4x faster than a runtime count on the 13-variable HMX step (perf/RESULTS.md). Larger
 // windows hold a runtime count nvar <= NVMAX.
 template <int DIR, int LANES, int NVMAX, EosFamily F>
-void launch(const FluxModel& mat, Real bias, const PatchShape& shape, const Pack5& u, const RealView2& dx,
-            const Pack5& du, bool accumulate) {
+void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& shape, const Pack5& u,
+            const RealView2& dx, const Pack5& du, bool accumulate) {
   constexpr int nvmax = NVMAX;
   const int nvar = mat.vars.nvar;
   constexpr int width = 6;  // cells n-3..n+2 feed the face n-1/2
@@ -66,6 +67,7 @@ void launch(const FluxModel& mat, Real bias, const PatchShape& shape, const Pack
     // along the line (dq, df: what the face reconstruction needs), and its signal speed.
     Real q[width][nvmax][LANES], f[width][nvmax][LANES], dq[width][nvmax][LANES], df[width][nvmax][LANES];
     Real speed[width][LANES];
+    Real bulk_c2[width][LANES];  // for the positivity limiter's floors
     // A cell's primitive state, physical flux and signal speed into window slot `slot`, in
     // separate lane loops so the costly one (the EOS: a division and a cube root per cell)
     // vectorises: the branch-stress sum has run-time trip counts and stays out of it.
@@ -102,6 +104,7 @@ void launch(const FluxModel& mat, Real bias, const PatchShape& shape, const Pack
         for (int d = 0; d < 3; ++d) fluid[d][l] = w.u[d];
         fluid[3][l] = w.p;
         fluid[4][l] = w.c2;
+        bulk_c2[slot][l] = w.c2;
       }
       // add_branch_stresses, lane-wise: summed per lane in a scalar Primitive, the sums were
       // read back as vectors and stalled on store forwarding (16 % of the load).
@@ -151,8 +154,8 @@ void launch(const FluxModel& mat, Real bias, const PatchShape& shape, const Pack
         alpha[l] = 0;
         for (int s = 0; s < width; ++s) alpha[l] = speed[slot[s]][l] > alpha[l] ? speed[slot[s]][l] : alpha[l];
       }
-      for (int v = 0; v < nv; ++v) {
-        Real face[LANES];
+      Real face[nvmax][LANES];
+      for (int v = 0; v < nv; ++v)
         for (int l = 0; l < LANES; ++l) {
           // Differences of the split fluxes f +- alpha q between cells s-1 and s (s = 1..5).
           Real d_plus[width], d_minus[width];
@@ -165,9 +168,46 @@ void launch(const FluxModel& mat, Real bias, const PatchShape& shape, const Pack
           // so its differences change sign). The split fluxes' factor 1/2 is applied once.
           const Real plus_centre = f[slot[2]][v][l] + alpha[l] * q[slot[2]][v][l];
           const Real minus_centre = f[slot[3]][v][l] - alpha[l] * q[slot[3]][v][l];
-          face[l] = 0.5 * (eno3_face_from_differences(plus_centre, d_plus[2], d_plus[3], d_plus[1], d_plus[4], bias) +
-                           eno3_face_from_differences(minus_centre, -d_minus[4], -d_minus[3], -d_minus[5], -d_minus[2], bias));
+          face[v][l] = 0.5 * (eno3_face_from_differences(plus_centre, d_plus[2], d_plus[3], d_plus[1], d_plus[4], bias) +
+                              eno3_face_from_differences(minus_centre, -d_minus[4], -d_minus[3], -d_minus[5], -d_minus[2], bias));
         }
+      if (limiter_dt > 0) {
+        // Positivity (positivity_limiter.hpp): test the half states of cells n-1 and n with the
+        // high-order flux, lane-wise so the EOS vectorises; limit only the lanes that fail.
+        const Real c = 2 * limiter_dt * inv_dx;
+        const int a = slot[2], b = slot[3];
+        bool fails[LANES];
+        bool any_fails = false;
+        for (int l = 0; l < LANES; ++l) {
+          Real fc[cons::count], qa[cons::count], fa[cons::count], qb[cons::count], fb[cons::count];
+          for (int v = 0; v < cons::count; ++v) {
+            fc[v] = face[v][l];
+            qa[v] = q[a][v][l]; fa[v] = f[a][v][l];
+            qb[v] = q[b][v][l]; fb[v] = f[b][v][l];
+          }
+          Real ua[cons::count], ub[cons::count], rho_a, c2_a, rho_b, c2_b;
+          half_state(qa, fa, fc, -c, ua);
+          half_state(qb, fb, fc, c, ub);
+          density_and_c2<F>(mat, ua, rho_a, c2_a);
+          density_and_c2<F>(mat, ub, rho_b, c2_b);
+          fails[l] = !(rho_a >= positivity_margin * qa[cons::density] && c2_a >= positivity_margin * bulk_c2[a][l] &&
+                       rho_b >= positivity_margin * qb[cons::density] && c2_b >= positivity_margin * bulk_c2[b][l]);
+          any_fails |= fails[l];
+        }
+        if (any_fails)
+          for (int l = 0; l < LANES; ++l) {
+            if (!fails[l]) continue;
+            Real qa[nvmax], fa[nvmax], qb[nvmax], fb[nvmax], fc[nvmax];
+            for (int v = 0; v < nv; ++v) {
+              qa[v] = q[a][v][l]; fa[v] = f[a][v][l];
+              qb[v] = q[b][v][l]; fb[v] = f[b][v][l];
+              fc[v] = face[v][l];
+            }
+            limit_face_flux<F>(mat, nv, qa, fa, bulk_c2[a][l], qb, fb, bulk_c2[b][l], alpha[l], c, fc);
+            for (int v = 0; v < nv; ++v) face[v][l] = fc[v];
+          }
+      }
+      for (int v = 0; v < nv; ++v) {
         if (n > first) {
           // Pointer arithmetic as in the loads: per-lane index arithmetic cost a fifth of
           // the x sweep's face loop.
@@ -176,11 +216,11 @@ void launch(const FluxModel& mat, Real bias, const PatchShape& shape, const Pack
           Real* const out = &du(p, v, k, j, i);
           const long lane_stride = LD == 0 ? 1 : long(du.stride(3));
           for (int l = 0; l < LANES; ++l) {
-            const Real d = -(face[l] - left_face[v][l]) * inv_dx;
+            const Real d = -(face[v][l] - left_face[v][l]) * inv_dx;
             out[l * lane_stride] = accumulate ? out[l * lane_stride] + d : d;
           }
         }
-        for (int l = 0; l < LANES; ++l) left_face[v][l] = face[l];
+        for (int l = 0; l < LANES; ++l) left_face[v][l] = face[v][l];
       }
       if (n == last) break;
       // Advance the window one cell: cell n + 3 replaces cell n - 3 in its slot (a ring, not
@@ -192,37 +232,37 @@ void launch(const FluxModel& mat, Real bias, const PatchShape& shape, const Pack
 }
 
 template <int DIR, int NV, EosFamily F>
-void launch_lanes(bool wide, const FluxModel& fm, Real b, const PatchShape& shape, const Pack5& u,
+void launch_lanes(bool wide, const FluxModel& fm, Real b, Real lim, const PatchShape& shape, const Pack5& u,
                   const RealView2& dx, const Pack5& du, bool accumulate) {
-  if (wide) launch<DIR, 4, NV, F>(fm, b, shape, u, dx, du, accumulate);
-  else launch<DIR, 1, NV, F>(fm, b, shape, u, dx, du, accumulate);
+  if (wide) launch<DIR, 4, NV, F>(fm, b, lim, shape, u, dx, du, accumulate);
+  else launch<DIR, 1, NV, F>(fm, b, lim, shape, u, dx, du, accumulate);
 }
 
 // The EOS fixed at compile time for the layouts in use (so the cell loads vectorise): a fluid
 // of any kind (5 variables), and Birch-Murnaghan or Us-Up solids in 2D (9, 13). A gas given
 // strength takes the run-time switch.
 template <int DIR, int NV>
-void launch_family(EosFamily family, bool wide, const FluxModel& fm, Real b, const PatchShape& shape,
+void launch_family(EosFamily family, bool wide, const FluxModel& fm, Real b, Real lim, const PatchShape& shape,
                    const Pack5& u, const RealView2& dx, const Pack5& du, bool accumulate) {
   switch (family) {
     case EosFamily::gas:
-      if constexpr (NV == cons::count) return launch_lanes<DIR, NV, EosFamily::gas>(wide, fm, b, shape, u, dx, du, accumulate);
+      if constexpr (NV == cons::count) return launch_lanes<DIR, NV, EosFamily::gas>(wide, fm, b, lim, shape, u, dx, du, accumulate);
       break;
     case EosFamily::birch_murnaghan:
-      return launch_lanes<DIR, NV, EosFamily::birch_murnaghan>(wide, fm, b, shape, u, dx, du, accumulate);
+      return launch_lanes<DIR, NV, EosFamily::birch_murnaghan>(wide, fm, b, lim, shape, u, dx, du, accumulate);
     case EosFamily::us_up:
-      return launch_lanes<DIR, NV, EosFamily::us_up>(wide, fm, b, shape, u, dx, du, accumulate);
+      return launch_lanes<DIR, NV, EosFamily::us_up>(wide, fm, b, lim, shape, u, dx, du, accumulate);
     case EosFamily::any:
       break;
   }
-  launch_lanes<DIR, NV, EosFamily::any>(wide, fm, b, shape, u, dx, du, accumulate);
+  launch_lanes<DIR, NV, EosFamily::any>(wide, fm, b, lim, shape, u, dx, du, accumulate);
 }
 
 }  // namespace
 
 template <int DIR>
 void add_flux_divergence(const MaterialModel& mat, const SchemeParams& scheme, const PatchShape& shape, const Pack5& u,
-                         const RealView2& dx, const Pack5& du, bool accumulate) {
+                         const RealView2& dx, const Pack5& du, bool accumulate, Real stage_dt) {
   // Lanes must tile the patch's extent along the lane direction; a GPU build uses one lane
   // per thread (its parallelism comes from the threads, and registers are scarce).
   const int extent = shape.n[lane_dir(DIR)];
@@ -232,29 +272,32 @@ void add_flux_divergence(const MaterialModel& mat, const SchemeParams& scheme, c
   const bool wide = extent % 4 == 0;
 #endif
   const Real b = scheme.eno3_bias;
+  // The forward-Euler update is split equally among the directions in use (D lambda per
+  // direction, positivity_limiter.hpp); 0 switches the limiter off.
+  const Real lim = scheme.positivity_limiter ? stage_dt * shape.dim : 0;
   const FluxModel fm = flux_model(mat);
   const EosFamily family = eos_family(mat.eos.kind);
   // Exact counts of the layouts in use: fluid 5; one branch 9 (2D) / 11 (3D); with species
   // 13 / 15.
   switch (mat.vars.nvar) {
-    case 5: return launch_family<DIR, 5>(family, wide, fm, b, shape, u, dx, du, accumulate);
-    case 9: return launch_family<DIR, 9>(family, wide, fm, b, shape, u, dx, du, accumulate);
-    case 13: return launch_family<DIR, 13>(family, wide, fm, b, shape, u, dx, du, accumulate);
-    case 11: return launch_lanes<DIR, 11, EosFamily::any>(wide, fm, b, shape, u, dx, du, accumulate);
-    case 15: return launch_lanes<DIR, 15, EosFamily::any>(wide, fm, b, shape, u, dx, du, accumulate);
+    case 5: return launch_family<DIR, 5>(family, wide, fm, b, lim, shape, u, dx, du, accumulate);
+    case 9: return launch_family<DIR, 9>(family, wide, fm, b, lim, shape, u, dx, du, accumulate);
+    case 13: return launch_family<DIR, 13>(family, wide, fm, b, lim, shape, u, dx, du, accumulate);
+    case 11: return launch_lanes<DIR, 11, EosFamily::any>(wide, fm, b, lim, shape, u, dx, du, accumulate);
+    case 15: return launch_lanes<DIR, 15, EosFamily::any>(wide, fm, b, lim, shape, u, dx, du, accumulate);
     default: break;
   }
-  if (mat.vars.nvar <= 32) return launch_lanes<DIR, 32, EosFamily::any>(wide, fm, b, shape, u, dx, du, accumulate);
+  if (mat.vars.nvar <= 32) return launch_lanes<DIR, 32, EosFamily::any>(wide, fm, b, lim, shape, u, dx, du, accumulate);
   // Many Maxwell branches: one lane keeps the window small.
   PBX_DEVICE_ASSERT(mat.vars.nvar <= max_flux_variables, "too many variables for the flux kernel");
-  launch<DIR, 1, max_flux_variables, EosFamily::any>(fm, b, shape, u, dx, du, accumulate);
+  launch<DIR, 1, max_flux_variables, EosFamily::any>(fm, b, lim, shape, u, dx, du, accumulate);
 }
 
 template void add_flux_divergence<0>(const MaterialModel&, const SchemeParams&, const PatchShape&, const Pack5&,
-                                     const RealView2&, const Pack5&, bool);
+                                     const RealView2&, const Pack5&, bool, Real);
 template void add_flux_divergence<1>(const MaterialModel&, const SchemeParams&, const PatchShape&, const Pack5&,
-                                     const RealView2&, const Pack5&, bool);
+                                     const RealView2&, const Pack5&, bool, Real);
 template void add_flux_divergence<2>(const MaterialModel&, const SchemeParams&, const PatchShape&, const Pack5&,
-                                     const RealView2&, const Pack5&, bool);
+                                     const RealView2&, const Pack5&, bool, Real);
 
 }  // namespace pbxshock

@@ -10,12 +10,17 @@ namespace pbxshock {
 // Scheme constants chosen in the deck (Numerics).
 struct SchemeParams {
   Real eno3_bias = 1.0;  // see recon/eno3.hpp
+  // Blend face fluxes toward first-order LLF where a cell would leave the EOS's admissible set
+  // (flux/positivity_limiter.hpp).
+  bool positivity_limiter = true;
 };
 
 // du = -(F_{i+1/2} - F_{i-1/2}) / dx_DIR over the interior, added to du when `accumulate`,
-// else assigned. u must have its ghosts filled. dx is (patch, dir).
+// else assigned. u must have its ghosts filled. dx is (patch, dir). stage_dt is the time step
+// of the forward-Euler stage du will be applied with: the positivity limiter needs it (0
+// leaves the fluxes unlimited).
 template <int DIR>
 void add_flux_divergence(const MaterialModel& mat, const SchemeParams& scheme, const PatchShape& shape, const Pack5& u,
-                         const RealView2& dx, const Pack5& du, bool accumulate);
+                         const RealView2& dx, const Pack5& du, bool accumulate, Real stage_dt = 0);
 
 }  // namespace pbxshock

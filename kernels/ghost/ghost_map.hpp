@@ -1,6 +1,7 @@
 // The ghost map: one entry per ghost cell of every patch, naming where its value comes from
 // and what to do to it on the way. Built on the host from the quadtree's neighbour tables and
-// the boundary conditions (src/mesh/ghost_map_builder), filled on the device by one kernel.
+// the boundary conditions (build_halo_plan, src/mesh/halo_plan.cpp), filled on the device by
+// one kernel (kernels/ghost/ghost_fill.cpp).
 #pragma once
 #include "core/var_layout.hpp"
 
@@ -15,6 +16,10 @@ constexpr int flip_z = 1 << 2;
 // replaces the normal velocity (zero gradient for everything else, internal energy kept).
 constexpr int piston_shift = 3;
 constexpr int piston_mask = 7 << piston_shift;
+// Bits 6..8: 1 + index of the free-surface side whose ghosts the solver releases to zero
+// traction after the fill (ghost/free_surface_ghosts.hpp; the fill itself copies).
+constexpr int free_surface_shift = 6;
+constexpr int free_surface_mask = 7 << free_surface_shift;
 }  // namespace ghost_op
 
 // Column layout of GhostMap::entries.

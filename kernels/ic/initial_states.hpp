@@ -1,12 +1,13 @@
 // Initial conditions as point functions of position: uniform state, a planar Riemann problem,
-// four quadrants (2D Riemann problems, Lax & Liu 1998) and the isentropic vortex
+// planar layers (Woodward & Colella's interacting blast waves, JCP 54 (1984)), four quadrants
+// (2D Riemann problems, Lax & Liu 1998), a round blast region (Sedov) and the isentropic vortex
 // (Yee, Sandham & Djomehri 1999; Shu 1998, "Essentially non-oscillatory ... schemes", §4.2).
 #pragma once
 #include "core/types.hpp"
 
 namespace pbxshock {
 
-enum class InitialKind : int { uniform = 0, shock_tube = 1, quadrants = 2, isentropic_vortex = 3 };
+enum class InitialKind : int { uniform = 0, shock_tube = 1, quadrants = 2, isentropic_vortex = 3, layers = 4, blast = 5 };
 
 struct FlowState {
   Real rho = 1, u[3] = {0, 0, 0}, p = 1;
@@ -16,9 +17,14 @@ struct FlowState {
 struct InitialCondition {
   InitialKind kind = InitialKind::uniform;
   FlowState state[4];        // uniform: [0]; shock tube: [0] low side, [1] high side;
-                             // quadrants: [0] NE, [1] NW, [2] SW, [3] SE
-  int direction = 0;         // shock tube normal
-  Real split[3] = {0, 0, 0}; // shock tube position / quadrant corner (m)
+                             // quadrants: [0] NE, [1] NW, [2] SW, [3] SE; layers: low to high;
+                             // blast: [0] ambient, [1] inside the radius
+  int direction = 0;         // shock tube and layer normal
+  Real split[3] = {0, 0, 0}; // shock tube position / quadrant corner / blast centre (m)
+  Real layer_bounds[3] = {0, 0, 0};  // layers: upper bound of layers 0, 1, 2 (m)
+  int n_layers = 3;
+  Real blast_radius = 0;     // m
+  int dim = 3;               // blast: directions of the mesh (the distance ignores the others)
   Real vortex_strength = 5;  // beta
   Real vortex_center[2] = {5, 5};
   Real gamma = 1.4;          // the vortex is isentropic for this gamma
@@ -28,6 +34,16 @@ KOKKOS_INLINE_FUNCTION FlowState initial_state(const InitialCondition& ic, const
   switch (ic.kind) {
     case InitialKind::uniform: return ic.state[0];
     case InitialKind::shock_tube: return x[ic.direction] < ic.split[ic.direction] ? ic.state[0] : ic.state[1];
+    case InitialKind::layers: {
+      int n = 0;
+      while (n + 1 < ic.n_layers && x[ic.direction] >= ic.layer_bounds[n]) ++n;
+      return ic.state[n];
+    }
+    case InitialKind::blast: {
+      Real r2 = 0;
+      for (int d = 0; d < ic.dim; ++d) r2 += (x[d] - ic.split[d]) * (x[d] - ic.split[d]);
+      return r2 <= ic.blast_radius * ic.blast_radius ? ic.state[1] : ic.state[0];
+    }
     case InitialKind::quadrants: {
       const bool east = x[0] >= ic.split[0], north = x[1] >= ic.split[1];
       return ic.state[north ? (east ? 0 : 1) : (east ? 3 : 2)];

@@ -3,7 +3,8 @@
 //   elastic_plastic  one branch with shear modulus G, no relaxation, J2 radial return at sigma_Y
 //   maxwell          generalized Maxwell (Prony) series: branch b has G_b and relaxation rate
 //                    1/tau_b (0 for the rubbery G_0 branch); branches lumped at read time
-//                    (src/solver/prony_lumping.cpp) become one elastic branch and a viscosity
+//                    (lump_spectrum, src/solver/maxwell_spectrum.cpp) become one elastic
+//                    branch and a viscosity
 // Each transported branch obeys  D_J S_b / Dt = 2 G_b D^d - S_b / tau_b  (Jaumann rate), and
 // the deviatoric stress is S = sum_b S_b + 2 eta D^d. The HMX melt switch (Tm(p), SPEC §2.1)
 // zeroes the branch stresses of a cell above Tm and gives it the liquid viscosity mu(T, p).

@@ -10,14 +10,20 @@ namespace pbxshock {
 class CsvSeries {
  public:
   // Fresh start (restart_step < 0): truncate and write the header. Restart: keep the header
-  // and the rows whose step is <= restart_step.
+  // and the complete rows whose step is <= restart_step (a row cut short by a crash or a
+  // failed write is dropped); the cut-back file replaces the old one by a rename, so a crash
+  // during the restart itself loses nothing either.
   CsvSeries(const std::string& path, const std::string& header, long restart_step, bool writer);
-  std::ofstream& row() { return out_; }
-  void flush() { if (writer_) out_.flush(); }
+  // The stream for the next row (clears errno, so flush() can say why a write failed).
+  std::ofstream& row();
+  // Writes the rows out; throws RunError ("cannot write PATH: File too large") when the
+  // stream failed, on this row or any before it.
+  void flush();
   bool writer() const { return writer_; }
 
  private:
   bool writer_;
+  std::string path_;
   std::ofstream out_;
 };
 

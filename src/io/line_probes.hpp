@@ -2,10 +2,14 @@
 // into probe_<name>.csv (long format: one row per point per sample), for y-t diagrams.
 #pragma once
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "core/types.hpp"
 #include "io/csv_series.hpp"
-#include "run/run_config.hpp"
+#include "io/output_config.hpp"
+#include "material/material.hpp"
+#include "mesh/mesh.hpp"
 
 namespace pbxshock {
 

@@ -1,9 +1,10 @@
 // Deck interface of the outputs: directory, field dumps, time series, progress, checkpoints,
 // restart, and the line probes.
+#include "io/output_parameters.hpp"
+
 #include <cmath>
 
 #include "core/error.hpp"
-#include "run/run_config.hpp"
 
 namespace pbxshock {
 
@@ -12,13 +13,15 @@ ListSpec output_parameters() {
   out.name = "Output";
   out.doc = "Where and how often results are written. The directory receives the defaulted deck, HDF5/XDMF fields, "
             "the time series, probe files and checkpoints.";
-  out.text("directory", "output", "Output directory (created if missing).")
+  out.text("directory", "output", "Output directory (created if missing; checked before the run: it must be a "
+                                  "directory or creatable, and writable).")
       .real("field_interval", 0, "s", "Simulated time between HDF5 field dumps (0: initial and final fields only).", 0)
       .integer("history_every", 1, "Steps between rows of the time series history.csv.", 1, 1000000000)
       .integer("progress_every", 10, "Steps between progress lines on standard output.", 1, 1000000000)
       .integer("checkpoint_every", 0, "Steps between checkpoints (0: only the final one, always written).", 0, 1000000000)
-      .text("restart_from", "", "Checkpoint file to restart from (\"\" for a fresh start). The rest of the deck must "
-                                "describe the same mesh.");
+      .text("restart_from", "", "Checkpoint file to restart from, or a directory: its latest complete checkpoint "
+                                "(checkpoint_NNNNNN.h5; a .partial is incomplete and passed over). \"\" for a fresh start. "
+                                "The rest of the deck must describe the same mesh.");
   auto probe = std::make_shared<ListSpec>();
   probe->name = "<probe name>";
   probe->doc = "A line probe: `points` equally spaced samples from start to end (nearest cell), every `every` steps, "

@@ -1,6 +1,8 @@
 // XDMF 2 writer for patch files.
 #include "io/xdmf.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 
@@ -10,8 +12,10 @@ namespace pbxshock {
 
 void write_xdmf(const std::string& xmf_path, const std::string& h5_name, const Mesh& mesh,
                 const std::vector<std::string>& field_names, double time) {
+  errno = 0;
   std::ofstream x(xmf_path);
-  if (!x) throw RunError("cannot write " + xmf_path);
+  if (!x) throw RunError("cannot write " + xmf_path + ": " + (errno ? std::strerror(errno) : "open failed"));
+  errno = 0;
   const auto& s = mesh.shape();
   const auto& spec = mesh.spec();
   const long np = mesh.tree().size();
@@ -56,7 +60,8 @@ void write_xdmf(const std::string& xmf_path, const std::string& h5_name, const M
     x << "</Grid>\n";
   }
   x << "</Grid>\n</Domain>\n</Xdmf>\n";
-  if (!x) throw RunError("error while writing " + xmf_path);
+  x.close();  // the last buffer is written here, so this is where a full disk shows
+  if (!x) throw RunError("cannot write " + xmf_path + ": " + (errno ? std::strerror(errno) : "write error"));
 }
 
 }  // namespace pbxshock

@@ -5,7 +5,7 @@
 
 namespace pbxshock {
 
-enum class BoundaryKind { outflow, reflecting, periodic, piston };
+enum class BoundaryKind { outflow, reflecting, periodic, piston, free_surface };
 
 struct BoundaryConditions {
   // Sides in order x-, x+, y-, y+, z-, z+.
@@ -14,6 +14,11 @@ struct BoundaryConditions {
   // Piston: speed (m/s) of the material driven into the domain through that side.
   std::array<double, 6> piston_speed{0, 0, 0, 0, 0, 0};
   bool periodic(int dir) const { return kind[2 * dir] == BoundaryKind::periodic; }
+  bool any(BoundaryKind k) const {
+    for (auto s : kind)
+      if (s == k) return true;
+    return false;
+  }
 };
 
 inline const char* side_name(int side) {

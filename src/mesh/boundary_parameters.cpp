@@ -1,6 +1,7 @@
 // Deck interface of the physical boundary conditions.
+#include "mesh/boundary_parameters.hpp"
+
 #include "core/error.hpp"
-#include "run/run_config.hpp"
 
 namespace pbxshock {
 
@@ -8,8 +9,9 @@ ListSpec boundary_parameters() {
   ListSpec s;
   s.name = "Boundary";
   s.doc = "Boundary condition of each side of the domain. `piston` drives material into the domain with the "
-          "speed `piston_speed` normal to that side (zero gradient for the other variables; the supported shock of SPEC §5).";
-  const std::vector<std::string> kinds{"outflow", "reflecting", "periodic", "piston"};
+          "speed `piston_speed` normal to that side (zero gradient for the other variables; the supported shock of SPEC §5). "
+          "`free_surface` borders void: zero normal and shear traction, material may leave through it (docs/numerics.md).";
+  const std::vector<std::string> kinds{"outflow", "reflecting", "periodic", "piston", "free_surface"};
   for (int side = 0; side < 6; ++side)
     s.choice(side_name(side), "outflow", kinds, std::string("Condition on the ") + side_name(side) + " side.");
   s.real("piston_speed", 0, "m/s", "Speed of the material pushed in through every `piston` side (Up).", 0);
@@ -23,6 +25,7 @@ BoundaryConditions read_boundaries(const Teuchos::ParameterList& p, int dim) {
     bc.kind[side] = k == "reflecting" ? BoundaryKind::reflecting
                     : k == "periodic" ? BoundaryKind::periodic
                     : k == "piston"   ? BoundaryKind::piston
+                    : k == "free_surface" ? BoundaryKind::free_surface
                                       : BoundaryKind::outflow;
     if (bc.kind[side] == BoundaryKind::piston) bc.piston_speed[side] = p.get<double>("piston_speed");
   }

@@ -50,6 +50,10 @@ void for_each_ghost(const Quadtree& tree, const PatchShape& s, const BoundaryCon
               g[d] = g[d] < 0 ? -1 - g[d] : 2 * ncell - 1 - g[d];
               ops |= 1 << d;
               break;
+            case BoundaryKind::free_surface:  // the boundary cell, released by the solver
+              g[d] = g[d] < 0 ? 0 : ncell - 1;
+              ops |= (side + 1) << ghost_op::free_surface_shift;
+              break;
           }
         }
         LogicalLocation src_loc = node.loc;

@@ -27,6 +27,7 @@ std::array<long, 3> root_patches(const MeshSpec& m) {
 
 Mesh::Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nranks, const VarLayout& vars)
     : spec_(spec),
+      bc_(bc),
       shape_(make_shape(spec)),
       tree_(spec.dim, root_patches(spec), {bc.periodic(0), bc.periodic(1), bc.periodic(2)}, nranks),
       rank_(rank) {

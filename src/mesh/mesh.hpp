@@ -50,9 +50,11 @@ class Mesh {
   RealView2 dx() const { return dx_; }              // (local patch, dir) on the device
   RealView1 cell_volume() const { return volume_; } // (local patch)
   HaloPlan& halo() { return halo_; }
+  const BoundaryConditions& boundaries() const { return bc_; }
 
  private:
   MeshSpec spec_;
+  BoundaryConditions bc_;
   PatchShape shape_;
   Quadtree tree_;
   int rank_;

@@ -1,6 +1,7 @@
 // Deck interface of the mesh: dimensions, extent, base-level cells and patch size.
+#include "mesh/mesh_parameters.hpp"
+
 #include "core/error.hpp"
-#include "run/run_config.hpp"
 
 namespace pbxshock {
 

@@ -1,6 +1,7 @@
 // Deck interface of the initial conditions: the kind, and one sublist of constants per kind.
+#include "run/initial_condition_parameters.hpp"
+
 #include "core/error.hpp"
-#include "run/run_config.hpp"
 
 namespace pbxshock {
 
@@ -48,13 +49,23 @@ FlowState read_state(const Teuchos::ParameterList& p, const std::string& path, c
 }
 
 const char* quadrant_names[4] = {"NE", "NW", "SW", "SE"};
+
+// The axis of a planar initial condition (shock tube, layers), which the mesh must have.
+int read_direction(const Teuchos::ParameterList& p, const std::string& path, int dim) {
+  const auto dir = p.get<std::string>("direction");
+  const int d = dir == "x" ? 0 : dir == "y" ? 1 : 2;
+  if (d >= dim)
+    throw InputError(path + "/direction: \"" + dir + "\" is not a direction of a " + std::to_string(dim) + "D mesh");
+  return d;
+}
 }  // namespace
 
 ListSpec initial_condition_parameters() {
   ListSpec s;
   s.name = "Initial Condition";
   s.doc = "The state at t = 0; only the sublist of the chosen `type` is read.";
-  s.choice("type", "uniform", {"uniform", "shock_tube", "quadrants", "isentropic_vortex"}, "Kind of initial condition.");
+  s.choice("type", "uniform", {"uniform", "shock_tube", "layers", "quadrants", "blast", "isentropic_vortex"},
+           "Kind of initial condition.");
   ListSpec uniform;
   uniform.name = "Uniform";
   uniform.doc = "A uniform state.";
@@ -68,6 +79,28 @@ ListSpec initial_condition_parameters() {
       .real("position", 0.5, "m", "Position of the discontinuity along `direction`.");
   add_state(tube, "low_", "on the low-coordinate side", 1, 1, false);
   add_state(tube, "high_", "on the high-coordinate side", 0.125, 0.1, false);
+  ListSpec layers;
+  layers.name = "Layers";
+  layers.doc = "Two to four planar layers of uniform state along `direction` (Woodward & Colella's interacting "
+               "blast waves): layer 1 below `bound_1`, layer 2 up to `bound_2`, and so on.";
+  layers.choice("direction", "x", {"x", "y", "z"}, "Axis normal to the layers.")
+      .integer("count", 3, "Number of layers.", 2, 4)
+      .real("bound_1", 0.1, "m", "Upper bound of layer 1.")
+      .real("bound_2", 0.9, "m", "Upper bound of layer 2 (used with 3 or more layers).")
+      .real("bound_3", 1.0, "m", "Upper bound of layer 3 (used with 4 layers).");
+  const double wc_pressure[4] = {1000, 0.01, 100, 0.01};
+  for (int n = 0; n < 4; ++n)
+    add_state(layers, "layer" + std::to_string(n + 1) + "_", "in layer " + std::to_string(n + 1), 1, wc_pressure[n], false);
+  ListSpec blast;
+  blast.name = "Blast";
+  blast.doc = "An ambient state with a round (spherical in 3D) region of another state: a Sedov blast when "
+              "the region is small and its pressure high.";
+  blast.real("x_center", 0, "m", "Centre of the region, x.")
+      .real("y_center", 0, "m", "Centre, y.")
+      .real("z_center", 0, "m", "Centre, z.")
+      .real("radius", 0.01, "m", "Radius of the region: cells whose centre lies within it take the inner state.", 0, 1e30, true);
+  add_state(blast, "ambient_", "outside the region", 1, 1e-6, true);
+  add_state(blast, "inner_", "inside the region", 1, 1, true);
   ListSpec quad;
   quad.name = "Quadrants";
   quad.doc = "Four uniform states meeting at (x_split, y_split): the 2D Riemann problems of Lax & Liu (1998).";
@@ -82,7 +115,7 @@ ListSpec initial_condition_parameters() {
       .real("y_center", 5, "m", "Initial centre, y.")
       .real("velocity_x", 1, "m/s", "Ambient x velocity.")
       .real("velocity_y", 1, "m/s", "Ambient y velocity.");
-  s.sublist(uniform).sublist(tube).sublist(quad).sublist(vortex);
+  s.sublist(uniform).sublist(tube).sublist(layers).sublist(quad).sublist(blast).sublist(vortex);
   return s;
 }
 
@@ -97,13 +130,34 @@ InitialCondition read_initial_condition(const Teuchos::ParameterList& p, const M
   } else if (type == "shock_tube") {
     ic.kind = InitialKind::shock_tube;
     const auto& t = p.sublist("Shock Tube");
-    const auto dir = t.get<std::string>("direction");
-    ic.direction = dir == "x" ? 0 : dir == "y" ? 1 : 2;
-    if (ic.direction >= dim)
-      throw InputError(base + "Shock Tube/direction: \"" + dir + "\" is not a direction of a " + std::to_string(dim) + "D mesh");
+    ic.direction = read_direction(t, base + "Shock Tube", dim);
     ic.split[ic.direction] = t.get<double>("position");
     ic.state[0] = read_state(t, base + "Shock Tube", "low_", eos, ic.direction);
     ic.state[1] = read_state(t, base + "Shock Tube", "high_", eos, ic.direction);
+  } else if (type == "layers") {
+    ic.kind = InitialKind::layers;
+    const auto& t = p.sublist("Layers");
+    ic.direction = read_direction(t, base + "Layers", dim);
+    ic.n_layers = t.get<int>("count");
+    for (int n = 0; n + 1 < ic.n_layers; ++n) {
+      const std::string name = "bound_" + std::to_string(n + 1);
+      ic.layer_bounds[n] = t.get<double>(name);
+      if (n > 0 && !(ic.layer_bounds[n] > ic.layer_bounds[n - 1]))
+        throw InputError(base + "Layers/" + name + ": " + number_text(ic.layer_bounds[n]) + " m must exceed bound_" +
+                         std::to_string(n) + " (" + number_text(ic.layer_bounds[n - 1]) + " m)");
+    }
+    for (int n = 0; n < ic.n_layers; ++n)
+      ic.state[n] = read_state(t, base + "Layers", "layer" + std::to_string(n + 1) + "_", eos, ic.direction);
+  } else if (type == "blast") {
+    ic.kind = InitialKind::blast;
+    ic.dim = dim;
+    const auto& b = p.sublist("Blast");
+    ic.split[0] = b.get<double>("x_center");
+    ic.split[1] = b.get<double>("y_center");
+    ic.split[2] = b.get<double>("z_center");
+    ic.blast_radius = b.get<double>("radius");
+    ic.state[0] = read_state(b, base + "Blast", "ambient_", eos);
+    ic.state[1] = read_state(b, base + "Blast", "inner_", eos);
   } else if (type == "quadrants") {
     if (dim < 2) throw InputError(base + "type: \"quadrants\" needs Mesh/dimensions >= 2");
     ic.kind = InitialKind::quadrants;

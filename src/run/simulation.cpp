@@ -7,18 +7,23 @@
 
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <iomanip>
 #include <limits>
+#include <new>
 #include <ostream>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "ic/set_initial_state.hpp"
 #include "io/hdf5_patch_file.hpp"
+#include "io/output_directory.hpp"
+#include "io/text_file.hpp"
 #include "io/xdmf.hpp"
 #include "output/derived_fields.hpp"
 #include "reduce/reaction_totals.hpp"
 #include "reduce/totals.hpp"
+#include "run/memory_estimate.hpp"
+#include "run/preflight.hpp"
 
 namespace pbxshock {
 
@@ -39,16 +44,16 @@ std::string numbered(const std::string& stem, long n, const std::string& ext) {
 
 Simulation::Simulation(const RunConfig& config, const Teuchos::ParameterList& deck, std::ostream& log)
     : config_(config), log_(log) {
-  const MaterialModel& mat = config.material;
-  mesh_ = std::make_unique<Mesh>(config.mesh, config.boundaries, mpi_rank(), mpi_size(), mat.vars);
-  solver_ = std::make_unique<HydroSolver>(*mesh_, mat, config.scheme, config.time.cfl, config.time.max_dt);
+  // Before anything is allocated or written: a mesh too large for the index types or the
+  // memory, a missing checkpoint or an unusable output directory stop here, on every rank.
+  config_.output.restart_from = preflight_checks(config_);
+  allocate();
+  const MaterialModel& mat = config_.material;
   const auto& s = mesh_->shape();
-  field_list_ = output_fields(mat);
-  output_fields_ = Pack5("output_fields", mesh_->num_local(), int(field_list_.size()), s.total(2), s.total(1), s.total(0));
 
-  const bool restart = !config.output.restart_from.empty();
+  const bool restart = !config_.output.restart_from.empty();
   if (restart) {
-    clock_ = read_checkpoint(config.output.restart_from, *mesh_, solver_->conserved());
+    clock_ = read_checkpoint(config_.output.restart_from, *mesh_, solver_->conserved());
   } else {
     // Patch corners to the device for the initial-condition kernel.
     RealView2 x0("patch_x0", mesh_->num_local(), 3);
@@ -56,19 +61,59 @@ Simulation::Simulation(const RunConfig& config, const Teuchos::ParameterList& de
     for (int lp = 0; lp < mesh_->num_local(); ++lp)
       for (int d = 0; d < 3; ++d) h(lp, d) = mesh_->geometry(lp).x0[d];
     Kokkos::deep_copy(x0, h);
-    set_initial_state(config.initial, mat, s, x0, mesh_->dx(), solver_->conserved());
+    set_initial_state(config_.initial, mat, s, x0, mesh_->dx(), solver_->conserved());
   }
 
   if (is_root()) {
-    std::filesystem::create_directories(config.output.directory);
-    Teuchos::writeParameterListToXmlFile(deck, path("deck_defaulted.xml"));
+    create_output_directory(config_.output.directory);
+    std::ostringstream xml;
+    Teuchos::writeParameterListToXmlOStream(deck, xml);
+    // Teuchos adds an empty <Validators/> element, which the strict deck reader refuses: drop
+    // it, so that the defaulted deck runs as it is.
+    std::string text = xml.str();
+    const std::string validators = "<Validators/>";
+    if (const auto at = text.find(validators); at != std::string::npos) {
+      const auto newline = text.rfind('\n', at);  // from the end of the line before: the whole line goes
+      const auto begin = newline == std::string::npos ? at : newline;
+      text.erase(begin, at + validators.size() - begin);
+    }
+    write_text_file(path("deck_defaulted.xml"), text);
   }
   MPI_Barrier(MPI_COMM_WORLD);
   const long restart_step = restart ? clock_.step : -1;
   history_ = std::make_unique<CsvSeries>(
       path("history.csv"), "step,time,dt,mass,momentum_x,momentum_y,momentum_z,energy,final_gas_mass,max_temperature",
       restart_step, is_root());
-  probes_ = std::make_unique<LinePlotProbes>(config.output.probes, *mesh_, mat, config.output.directory, restart_step);
+  probes_ = std::make_unique<LinePlotProbes>(config_.output.probes, *mesh_, mat, config_.output.directory, restart_step);
+}
+
+void Simulation::allocate() {
+  // The preflight estimate passed, yet an allocation can still fail (ulimit -v, another
+  // process taking the memory meanwhile): end the setup with one message on every rank. The
+  // allocations make no MPI calls, so every rank reaches the agreement below.
+  const MaterialModel& mat = config_.material;
+  std::string failure;
+  try {
+    mesh_ = std::make_unique<Mesh>(config_.mesh, config_.boundaries, mpi_rank(), mpi_size(), mat.vars);
+    solver_ = std::make_unique<HydroSolver>(*mesh_, mat, config_.scheme, config_.time.cfl, config_.time.max_dt);
+    const auto& s = mesh_->shape();
+    field_list_ = output_fields(mat);
+    output_fields_ = Pack5("output_fields", mesh_->num_local(), int(field_list_.size()), s.total(2), s.total(1), s.total(0));
+  } catch (const std::exception& e) {
+    // std::bad_alloc from the host containers; Kokkos turns its own failed allocation into a
+    // std::runtime_error ("Kokkos failed to allocate memory for label ..."). Anything else
+    // (an InputError of the mesh) goes on as it is.
+    if (!dynamic_cast<const std::bad_alloc*>(&e) && std::string(e.what()).find("failed to allocate memory") == std::string::npos)
+      throw;
+    const long patches = long(mesh_patches(config_.mesh));
+    const double need = estimate_memory(config_.mesh, mat, config_.output.probes, mpi_size(),
+                                        double(patches_of_rank(patches, mpi_size(), mpi_rank())))
+                            .per_rank();
+    failure = "Mesh: out of memory while allocating the run (about " + byte_text(need) +
+              " per rank): the process may not have all the node's memory (ulimit -v, a job memory limit)";
+  }
+  failure = first_rank_message(failure);
+  if (!failure.empty()) throw InputError(failure);
 }
 
 Simulation::~Simulation() = default;
@@ -84,7 +129,7 @@ Kokkos::View<Real*****, Layout, Kokkos::HostSpace> Simulation::host_output_field
   return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), output_fields_);
 }
 
-void Simulation::write_fields() {
+void Simulation::write_fields(bool scheduled) {
   compute_output_fields(config_.material, mesh_->shape(), solver_->conserved(), output_fields_);
   std::vector<PackField> fields;
   std::vector<std::string> names;
@@ -96,11 +141,20 @@ void Simulation::write_fields() {
     names.push_back(name);
   }
   const std::string h5 = numbered("fields", clock_.field_index, ".h5");
-  write_patch_file(path(h5), *mesh_, fields, {{"time", clock_.time}, {"step", double(clock_.step)}});
+  try {
+    write_patch_file(path(h5), *mesh_, fields, {{"time", clock_.time}, {"step", double(clock_.step)}});
+  } catch (const RunError&) {
+    if (is_root()) std::remove(path(h5).c_str());  // unreadable anyway; frees the space a full disk needs
+    throw;
+  }
   if (is_root()) write_xdmf(path(numbered("fields", clock_.field_index, ".xmf")), h5, *mesh_, names, clock_.time);
   ++clock_.field_index;
-  clock_.next_field_time = config_.output.field_interval > 0 ? clock_.time + config_.output.field_interval
-                                                             : std::numeric_limits<double>::infinity();
+  // Only a scheduled dump sets the next one: an extra dump (the last of a run stopped early by
+  // max_steps or max_wall_seconds, a failing state's) leaves the schedule as it was, so that a
+  // run continued from its checkpoint lands on the same dump times, hence takes the same steps.
+  if (scheduled)
+    clock_.next_field_time = config_.output.field_interval > 0 ? clock_.time + config_.output.field_interval
+                                                               : std::numeric_limits<double>::infinity();
 }
 
 void Simulation::write_history_row(double dt) {
@@ -138,6 +192,16 @@ void Simulation::progress_line(double dt, double wall_now) {
 }
 
 RunSummary Simulation::run() {
+  try {
+    return run_steps();
+  } catch (const std::bad_alloc&) {
+    // Without this the user would read "std::bad_alloc" and nothing else.
+    throw RunError("out of memory at step " + std::to_string(clock_.step) + " (t = " + number_text(clock_.time) +
+                   " s), after the setup; another process may have taken the node's memory");
+  }
+}
+
+RunSummary Simulation::run_steps() {
   const auto& tc = config_.time;
   const auto& oc = config_.output;
   const bool restart = !oc.restart_from.empty();
@@ -180,7 +244,7 @@ RunSummary Simulation::run() {
     } catch (const CollectiveRunError& e) {
       // Keep the evidence: the failing state goes out as one more field dump.
       const long index = clock_.field_index;
-      write_fields();
+      write_fields(false);
       throw CollectiveRunError(std::string(e.what()) + " at step " + std::to_string(clock_.step) + ", t = " +
                                number_text(clock_.time) + " s; that state is in " + path(numbered("fields", index, ".xmf")));
     }
@@ -193,7 +257,7 @@ RunSummary Simulation::run() {
       write_checkpoint_now(numbered("checkpoint", clock_.step, ".h5"));
     if (clock_.step % oc.progress_every == 0) progress_line(dt, wall_clock());
   }
-  if (!fields_current) write_fields();
+  if (!fields_current) write_fields(false);
   if (clock_.step % oc.history_every != 0) write_history_row(dt);
   write_checkpoint_now(numbered("checkpoint", clock_.step, ".h5"));
   summary.steps = clock_.step - first_step;

@@ -25,6 +25,8 @@ struct RunSummary {
 class Simulation {
  public:
   // `deck` is the defaulted deck written beside the outputs; `log` receives progress (rank 0).
+  // Runs the preflight checks first (run/preflight.hpp): a run that cannot start throws
+  // InputError on every rank before anything is allocated or written.
   Simulation(const RunConfig& config, const Teuchos::ParameterList& deck, std::ostream& log);
   ~Simulation();
   RunSummary run();
@@ -39,7 +41,9 @@ class Simulation {
   int field_index(const std::string& name) const;
 
  private:
-  void write_fields();
+  RunSummary run_steps();
+  void allocate();  // mesh, solver and output fields; a failed allocation becomes an InputError
+  void write_fields(bool scheduled = true);  // scheduled: on the field_interval schedule
   void write_history_row(double dt);
   void write_checkpoint_now(const std::string& name);
   void progress_line(double dt, double wall_now);

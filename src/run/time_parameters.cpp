@@ -1,5 +1,5 @@
 // Deck interface of the time loop: end time, step limit, CFL number, wall-clock limit.
-#include "run/run_config.hpp"
+#include "run/time_parameters.hpp"
 
 namespace pbxshock {
 

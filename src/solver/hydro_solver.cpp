@@ -13,6 +13,7 @@
 #include "core/mpi_broadcast.hpp"
 #include "core/variables.hpp"
 #include "flux/material_flux.hpp"
+#include "ghost/free_surface_ghosts.hpp"
 #include "mesh/halo_plan.hpp"
 #include "reduce/cfl.hpp"
 #include "stress/stress_rate.hpp"
@@ -51,7 +52,10 @@ HydroSolver::HydroSolver(Mesh& mesh, const MaterialModel& material, const Scheme
   if (needs_temperature(material)) temperature_ = Pack4("cell_temperature", np, s.total(2), s.total(1), s.total(0));
 }
 
-void HydroSolver::fill_ghosts(const Pack5& u) { exchange_halos(mesh_.halo(), u); }
+void HydroSolver::fill_ghosts(const Pack5& u) {
+  exchange_halos(mesh_.halo(), u);
+  if (mesh_.boundaries().any(BoundaryKind::free_surface)) apply_free_surface_ghosts(mesh_.halo().map, flux_model(material_), u);
+}
 
 double HydroSolver::stable_dt() {
   double local = max_signal_rate(material_, mesh_.shape(), conserved(), mesh_.dx()), rate = 0;
@@ -66,12 +70,14 @@ double HydroSolver::stable_dt() {
   return dt;
 }
 
-void HydroSolver::compute_rate(const Pack5& u) {
+void HydroSolver::compute_rate(const Pack5& u, double dt) {
   const auto& s = mesh_.shape();
   fill_ghosts(u);
-  add_flux_divergence<0>(material_, scheme_, s, u, mesh_.dx(), du_, false);
-  if (s.dim > 1) add_flux_divergence<1>(material_, scheme_, s, u, mesh_.dx(), du_, true);
-  if (s.dim > 2) add_flux_divergence<2>(material_, scheme_, s, u, mesh_.dx(), du_, true);
+  // Every TVD-RK3 stage is a forward-Euler step of size dt (Shu-Osher form): the positivity
+  // limiter bounds the fluxes for that step.
+  add_flux_divergence<0>(material_, scheme_, s, u, mesh_.dx(), du_, false, dt);
+  if (s.dim > 1) add_flux_divergence<1>(material_, scheme_, s, u, mesh_.dx(), du_, true, dt);
+  if (s.dim > 2) add_flux_divergence<2>(material_, scheme_, s, u, mesh_.dx(), du_, true, dt);
   if (needs_temperature(material_)) compute_temperature(material_, s, u, temperature_);
   add_stress_rate(material_, s, u, temperature_, mesh_.dx(), du_);
   add_conduction(material_, s, u, temperature_, mesh_.dx(), du_);
@@ -82,7 +88,7 @@ void HydroSolver::step(double dt) {
   chemistry_substeps_ = 0;
   react(0.5 * dt);
   for (int stage = 0; stage < 3; ++stage) {
-    compute_rate(u);
+    compute_rate(u, dt);
     if (stage == 0) rk3_first_stage(dt, u, du_, u0_);  // also saves the step's initial state in u0_
     else rk3_combine(rk3_stage_weights[stage], dt, u0_, du_, u);
     apply_stress_constraints(material_, mesh_.shape(), u);

@@ -32,7 +32,7 @@ class HydroSolver {
   int chemistry_substeps() const { return chemistry_substeps_; }
 
  private:
-  void compute_rate(const Pack5& u);
+  void compute_rate(const Pack5& u, double dt);
   void react(double dt);
   [[noreturn]] void report_bad_state();
   // "patch G cell (i,j,k) at x=(x, y) m" for a local pack index, for error messages.

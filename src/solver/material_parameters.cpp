@@ -1,11 +1,12 @@
 // Deck interface of the material: a composition of EOS, thermal model, strength model and
 // chemistry (SPEC §2), each with its constants in its own sublist. Defaults are SPEC's values
 // for HMX (Birch-Murnaghan, cp table, elastic-plastic, melt, Tarver) and Estane (Us-Up, Maxwell).
+#include "solver/material_parameters.hpp"
+
 #include <cmath>
 
 #include "core/error.hpp"
 #include "flux/split_flux_divergence.hpp"
-#include "run/run_config.hpp"
 #include "solver/hmx_thermal_table.hpp"
 #include "solver/maxwell_spectrum.hpp"
 

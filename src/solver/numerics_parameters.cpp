@@ -1,5 +1,5 @@
 // Deck interface of the numerical scheme's constants.
-#include "run/run_config.hpp"
+#include "solver/numerics_parameters.hpp"
 
 namespace pbxshock {
 
@@ -11,12 +11,17 @@ ListSpec numerics_parameters() {
          "Bias of the ENO3 stencil choice toward the upwind-centred stencil (Shu 1990); 1 is classical ENO, "
          "which loses accuracy at smooth inflection points (docs/numerics.md).",
          1.0, 100.0);
+  s.flag("positivity_limiter", true,
+         "Positivity-preserving flux limiter (Hu, Adams & Shu 2013): blends a face flux toward first-order LLF only "
+         "where a cell would otherwise leave the EOS's admissible set (density or c^2 not positive); smooth and "
+         "mildly shocked flows are unchanged bit for bit (docs/numerics.md).");
   return s;
 }
 
 SchemeParams read_numerics(const Teuchos::ParameterList& p) {
   SchemeParams s;
   s.eno3_bias = p.get<double>("eno3_bias");
+  s.positivity_limiter = p.get<bool>("positivity_limiter");
   return s;
 }
 

@@ -1,0 +1,150 @@
+// The memory estimate, item by item. Counts are doubles: a deck may describe a mesh whose
+// byte count overflows every integer type, and the estimate exists to say so.
+#include "run/memory_estimate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "core/variables.hpp"
+#include "ghost/ghost_map.hpp"
+#include "mesh/quadtree.hpp"
+#include "output/derived_fields.hpp"
+
+namespace pbxshock {
+
+namespace {
+
+// std::map's red-black node: the four links and colour, then the value; malloc adds 8 bytes
+// and rounds to 16.
+double map_node_bytes(double value_bytes) { return std::ceil((32 + value_bytes + 8) / 16) * 16; }
+
+// Kokkos' allocation for a View: its span, and 128 bytes for an empty one (this Kokkos still
+// makes an allocation record for it; measured by the unit test's allocation callbacks).
+double view_bytes(double bytes) { return bytes > 0 ? bytes : 128; }
+
+// HydroSolver allocates cell temperatures when conduction or the melt switch needs them
+// (needs_temperature in src/solver/hydro_solver.cpp; the unit test catches a divergence).
+bool needs_temperature(const MaterialModel& m) { return m.conduction || m.strength.melt.enabled; }
+
+}  // namespace
+
+double MemoryEstimate::per_rank() const {
+  double persistent = 0, transient = 0;
+  for (const auto& i : items) {
+    if (i.transient) transient = std::max(transient, i.bytes);
+    else persistent += i.bytes;
+  }
+  return persistent + transient;
+}
+
+double MemoryEstimate::views() const {
+  double b = 0;
+  for (const auto& i : items)
+    if (i.view && !i.transient) b += i.bytes;
+  return b;
+}
+
+double MemoryEstimate::item(const std::string& what) const {
+  for (const auto& i : items)
+    if (i.what == what) return i.bytes;
+  return 0;
+}
+
+double mesh_patches(const MeshSpec& m) {
+  double p = 1;
+  for (int d = 0; d < m.dim; ++d) p *= double(m.cells[d] / m.patch_cells[d]);
+  return p;
+}
+
+long patches_of_rank(long total, int nranks, int rank) {
+  // gid g belongs to rank floor(g * nranks / total): rank r holds [ceil(r T / n), ceil((r+1) T / n)).
+  const auto first = [&](long r) { return (r * total + nranks - 1) / nranks; };
+  return first(rank + 1L) - first(rank);
+}
+
+MemoryEstimate estimate_memory(const MeshSpec& mesh, const MaterialModel& material, const std::vector<ProbeSpec>& probes,
+                               int nranks, double np) {
+  double cells = 1, interior = 1;  // per patch, with ghosts and without
+  for (int d = 0; d < 3; ++d) {
+    const double n = d < mesh.dim ? mesh.patch_cells[d] : 1, ng = d < mesh.dim ? eno3_ghosts : 0;
+    cells *= n + 2 * ng;
+    interior *= n;
+  }
+  const double ghosts = cells - interior, real = sizeof(Real), nvar = material.vars.nvar;
+  const double nfields = double(output_fields(material).size());
+  MemoryEstimate e;
+  e.patches = mesh_patches(mesh);
+  e.local_patches = np;
+  auto view = [&](const std::string& what, double bytes) { e.items.push_back({what, bytes, true, false}); };
+  auto host = [&](const std::string& what, double bytes) { e.items.push_back({what, bytes, false, false}); };
+  auto transient = [&](const std::string& what, double bytes, bool is_view) {
+    e.items.push_back({what, bytes, is_view, true});
+  };
+
+  // HydroSolver: conserved state and its levelset (StatePacks), the RK3 copies u0 and du, and
+  // the cell temperatures; Simulation: the output fields. All over ghosts too.
+  view("conserved state", np * nvar * cells * real);
+  view("levelset", np * 1 * cells * real);
+  view("RK3 stages", 2 * np * nvar * cells * real);
+  if (needs_temperature(material)) view("cell temperatures", np * cells * real);
+  view("output fields", np * nfields * cells * real);
+
+  // Mesh: the replicated tree (every rank holds every patch's node and its map entry), this
+  // rank's patch list and geometry, and the halo plan (one ghost-map entry per ghost cell).
+  host("patch tree", e.patches * (sizeof(PatchNode) + map_node_bytes(sizeof(std::pair<const LogicalLocation, int>))));
+  host("patch geometry", np * (sizeof(int) + sizeof(PatchGeometry)));
+  view("patch geometry views", view_bytes(np * 3 * real) + view_bytes(np * real));  // dx and the cell volume
+  const double entries = np * ghosts;
+  view("ghost map", view_bytes(entries * ghost_col::count * sizeof(int)) + view_bytes(6 * real));  // + piston velocities
+  const double remote = nranks > 1 ? entries : 0;  // upper bound
+  view("halo buffers", view_bytes(remote * 2 * sizeof(int)) + 2 * view_bytes(remote * nvar * real));
+  // While the plan is built: its entry list on the host (vector growth may double it), the
+  // patch index, and the remote bookkeeping.
+  transient("halo plan construction",
+            2 * entries * ghost_col::count * sizeof(int) + e.patches * sizeof(int) + 2 * remote * (sizeof(size_t) + 2 * sizeof(int)),
+            false);
+
+  // Line probes: the sampled cells and their values, the point coordinates on the host, and
+  // two reduction buffers per sample.
+  double probe_views = 0, probe_host = 0, probe_sample = 0;
+  for (const auto& p : probes) {
+    probe_views += view_bytes(p.points * 4 * sizeof(int)) + view_bytes(p.points * nfields * real);
+    probe_host += p.points * (4 * real + sizeof(int));
+    probe_sample = std::max(probe_sample, 2 * p.points * nfields * real);
+  }
+  if (!probes.empty()) {
+    view("probes", probe_views);
+    host("probe points", probe_host);
+    transient("probe sample buffers", probe_sample, false);
+  }
+
+  // One output write: the interior of one variable of every local patch, plus host copies of
+  // the packs where the packs live in device memory.
+  double write = np * interior * real;
+  if (!Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible) write += np * std::max(nvar, nfields) * cells * real;
+  transient("output write buffer", write, false);
+  transient("initial-condition corners", np * 3 * real, true);
+  return e;
+}
+
+double estimate_total_memory(const MeshSpec& mesh, const MaterialModel& material, const std::vector<ProbeSpec>& probes,
+                             int nranks) {
+  // The block partition gives each rank floor(T/n) or ceil(T/n) patches, T mod n of them the larger.
+  const double T = mesh_patches(mesh), n = nranks, small = std::floor(T / n), larger = std::fmod(T, n);
+  return (n - larger) * estimate_memory(mesh, material, probes, nranks, small).per_rank() +
+         larger * estimate_memory(mesh, material, probes, nranks, small + 1).per_rank();
+}
+
+std::string byte_text(double bytes) {
+  const char* units[] = {"B", "kB", "MB", "GB", "TB", "PB", "EB", "ZB", "YB"};
+  int u = 0;
+  while (bytes >= 999.5 && u < 8) { bytes /= 1000; ++u; }
+  char buf[48];
+  if (u == 0) std::snprintf(buf, sizeof(buf), "%.0f B", bytes);
+  else std::snprintf(buf, sizeof(buf), bytes < 9.995 ? "%.2f %s" : bytes < 99.95 ? "%.1f %s" : "%.0f %s", bytes, units[u]);
+  return buf;
+}
+
+}  // namespace pbxshock
