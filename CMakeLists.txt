@@ -32,6 +32,15 @@ if(NOT DEFINED PBX_ARCH_FLAGS)
 endif()
 option(PBX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PBX_BUILD_PERF "Build the Google Benchmark suite" ON)
+option(PBX_SANITIZE "Instrument pbxshock, its tests and tools with ASan + UBSan (the sanitize flavour)" OFF)
+if(PBX_SANITIZE)
+  # Every target of this project (the library copies, executables, tests, tools) is
+  # instrumented; third-party libraries are not, so reports point into pbxshock. -O1 keeps ASan
+  # fast enough for the whole suite while leaving stack traces readable; it comes after the
+  # build type's -O3, so it wins. A UBSan report aborts (no recover), so it fails its test.
+  add_compile_options(-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 set(HDF5_PREFER_PARALLEL ON)
@@ -86,8 +95,16 @@ function(pbx_add_library name)
 endfunction()
 
 pbx_add_library(pbxshock_lib)
+# `pbxshock --version` names the built commit: the header is regenerated at every build.
+set(PBX_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
+add_custom_target(pbx_version_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${PBX_GENERATED_DIR}/pbx_version.hpp
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/pbx_version.cmake
+  BYPRODUCTS ${PBX_GENERATED_DIR}/pbx_version.hpp)
 add_executable(pbxshock drivers/pbxshock.cpp)
 target_link_libraries(pbxshock PRIVATE pbxshock_lib)
+add_dependencies(pbxshock pbx_version_header)
+target_include_directories(pbxshock PRIVATE ${PBX_GENERATED_DIR})
 
 if(PBX_BACKEND STREQUAL "OpenMP")
   # A Serial-space twin of the OpenMP build, so one build can check OpenMP == Serial.
@@ -95,6 +112,8 @@ if(PBX_BACKEND STREQUAL "OpenMP")
   target_compile_definitions(pbxshock_lib_serial_space PUBLIC PBX_FORCE_SERIAL)
   add_executable(pbxshock_serial_space drivers/pbxshock.cpp)
   target_link_libraries(pbxshock_serial_space PRIVATE pbxshock_lib_serial_space)
+  add_dependencies(pbxshock_serial_space pbx_version_header)
+  target_include_directories(pbxshock_serial_space PRIVATE ${PBX_GENERATED_DIR})
 endif()
 
 if(PBX_BUILD_TESTS)
@@ -103,4 +122,28 @@ if(PBX_BUILD_TESTS)
 endif()
 if(PBX_BUILD_PERF)
   add_subdirectory(perf)
+endif()
+
+if(PBX_SANITIZE)
+  # Built-in sanitizer options (sanitize/sanitizer_defaults.cpp) go into every executable, so
+  # that ctest, gtest's test discovery at build time and a hand-run binary all use the same
+  # options and the LeakSanitizer suppressions for third-party libraries (sanitize/lsan.supp).
+  add_library(pbx_sanitizer_defaults OBJECT sanitize/sanitizer_defaults.cpp)
+  target_compile_definitions(pbx_sanitizer_defaults PRIVATE PBX_LSAN_SUPPRESSIONS="${PROJECT_SOURCE_DIR}/sanitize/lsan.supp")
+  set(_dirs .)
+  if(PBX_BUILD_TESTS)
+    list(APPEND _dirs unit_tests)
+  endif()
+  if(PBX_BUILD_PERF)
+    list(APPEND _dirs perf)
+  endif()
+  foreach(_dir IN LISTS _dirs)
+    get_property(_targets DIRECTORY ${_dir} PROPERTY BUILDSYSTEM_TARGETS)
+    foreach(_t IN LISTS _targets)
+      get_target_property(_type ${_t} TYPE)
+      if(_type STREQUAL "EXECUTABLE")
+        target_link_libraries(${_t} PRIVATE pbx_sanitizer_defaults)
+      endif()
+    endforeach()
+  endforeach()
 endif()

@@ -1,16 +1,27 @@
 #!/usr/bin/env bash
-# Sets up the dependencies, builds both flavours (OpenMP and Serial) and runs the whole test
-# suite of each through ctest: OpenMP tests with 2 threads, MPI tests with 2 ranks.
-# This is the project's test command; .ci/run calls it.
+# Sets up the dependencies, builds the three flavours (OpenMP, Serial, and sanitize: Serial
+# with ASan + UBSan) and runs the whole test suite of each through ctest: OpenMP tests with 2
+# threads, MPI tests with 2 ranks. Then the deck fuzzer replays its seed corpus and fuzzes for
+# 60 s (fuzz/run_fuzz.sh). This is the project's test command; .ci/run calls it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMP_PROC_BIND=spread OMP_PLACES=threads
 bash scripts/setup_deps.sh
 status=0
-for flavour in openmp serial; do
+for flavour in openmp serial sanitize; do
   echo "=== $flavour flavour: build ==="
   bash scripts/build.sh "$flavour"
   echo "=== $flavour flavour: tests ==="
-  (cd "build/$flavour" && ctest --output-on-failure --timeout 600) || status=1
+  # Under ASan the tests run several times slower (docs/building.md): a longer default limit.
+  timeout=600
+  [ "$flavour" = sanitize ] && timeout=1800
+  (cd "build/$flavour" && ctest --output-on-failure --timeout "$timeout") || status=1
 done
+echo "=== deck fuzzer: seed corpus and 60 s of fuzzing ==="
+if bash fuzz/run_fuzz.sh 60; then
+  echo "=== deck fuzzer: PASS ==="
+else
+  echo "=== deck fuzzer: FAIL (crash inputs in build/fuzz/crashes/) ==="
+  status=1
+fi
 exit $status

@@ -3,6 +3,7 @@
 #include "input/validate.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -56,6 +57,8 @@ std::string given_text(const Teuchos::ParameterEntry& e) {
 }
 
 void check_range(const ParamSpec& p, const std::string& here, double v, const std::string& shown) {
+  // "inf" and "nan" parse as doubles, but no parameter means them (not even an unbounded one).
+  if (!std::isfinite(v)) throw InputError(here + ": " + shown + " is not a finite number; allowed: " + p.allowed_text());
   const bool low = p.min_exclusive ? !(v > p.min) : !(v >= p.min);
   const bool high = p.max_exclusive ? !(v < p.max) : !(v <= p.max);
   if (low || high) throw InputError(here + ": " + shown + " is out of range; allowed: " + p.allowed_text());

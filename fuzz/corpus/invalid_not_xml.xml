@@ -1,0 +1,1 @@
+pbxshock deck, not XML <<<

@@ -1,0 +1,1 @@
+<ParameterList name="other"><ParameterList name="Time"/></ParameterList>

@@ -1,0 +1,1 @@
+<Parameter name="pbxshock" type="int" value="1"/>

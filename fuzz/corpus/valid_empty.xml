@@ -1,0 +1,1 @@
+<ParameterList name="pbxshock"/>
