@@ -39,23 +39,11 @@ void rank0_check(Check check) {
       problem = e.what();
     }
   }
-  problem = first_rank_message(problem);
+  problem = first_rank_text(problem);
   if (!problem.empty()) throw InputError(problem);
 }
 
 }  // namespace
-
-std::string first_rank_message(const std::string& mine) {
-  int rank, nranks;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
-  int me = mine.empty() ? nranks : rank, root = nranks;
-  MPI_Allreduce(&me, &root, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-  if (root == nranks) return "";
-  std::string text = mine;
-  broadcast_string(text, root);
-  return text;
-}
 
 std::string mesh_index_problem(const MeshSpec& m) {
   // Patch ids (gids) and the cells of a patch are int throughout the mesh and the kernels.
@@ -130,7 +118,7 @@ std::string preflight_checks(const RunConfig& c) {
   MPI_Allreduce(&mine, &node_bytes, 1, MPI_DOUBLE, MPI_SUM, node);
   MPI_Comm_free(&node);
   const std::string memory = node_rank == 0 ? memory_problem(c, nranks, node_size, node_bytes, available_memory()) : "";
-  if (const std::string p = first_rank_message(memory); !p.empty()) throw InputError(p);
+  if (const std::string p = first_rank_text(memory); !p.empty()) throw InputError(p);
 
   // 3. The checkpoint to restart from, then 4. the output directory (rank 0, broadcast).
   std::string restart;

@@ -25,7 +25,4 @@ std::string memory_problem(const RunConfig& config, int nranks, int ranks_on_nod
 // The checkpoint Output/restart_from stands for, or throws InputError (rank-local).
 std::string resolve_restart(const std::string& restart_from);
 
-// The text of the lowest rank whose `mine` is non-empty, on every rank ("" when none). Collective.
-std::string first_rank_message(const std::string& mine);
-
 }  // namespace pbxshock

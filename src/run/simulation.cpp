@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/mpi_broadcast.hpp"
 #include "ic/set_initial_state.hpp"
 #include "io/hdf5_patch_file.hpp"
 #include "io/output_directory.hpp"
@@ -112,7 +113,7 @@ void Simulation::allocate() {
     failure = "Mesh: out of memory while allocating the run (about " + byte_text(need) +
               " per rank): the process may not have all the node's memory (ulimit -v, a job memory limit)";
   }
-  failure = first_rank_message(failure);
+  failure = first_rank_text(failure);
   if (!failure.empty()) throw InputError(failure);
 }
 

@@ -26,17 +26,13 @@ namespace pbxshock {
 namespace {
 bool needs_temperature(const MaterialModel& m) { return m.conduction || m.strength.melt.enabled; }
 
-// The lowest rank whose `text` is non-empty sends it to all; "" when no rank has one.
-std::string first_rank_text(std::string text, int* root_out) {
-  int rank, nranks;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+// first_rank_text, with the rank named in the message when there are several.
+std::string first_rank_report(const std::string& text, int* root_out) {
+  const std::string found = first_rank_text(text, root_out);
+  int nranks;
   MPI_Comm_size(MPI_COMM_WORLD, &nranks);
-  int mine = text.empty() ? nranks : rank, root = nranks;
-  MPI_Allreduce(&mine, &root, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-  *root_out = root == nranks ? -1 : root;
-  if (root == nranks) return "";
-  broadcast_string(text, root);
-  return text + (nranks > 1 ? " (found on rank " + std::to_string(root) + ")" : std::string());
+  if (found.empty() || nranks == 1) return found;
+  return found + " (found on rank " + std::to_string(*root_out) + ")";
 }
 }  // namespace
 
@@ -143,7 +139,7 @@ void HydroSolver::report_chemistry_failure(const ChemistryStepReport& r, double 
         << ", " << Y[2] << ", " << Y[3] << ")";
   }
   int root;
-  const std::string text = first_rank_text(msg.str(), &root);
+  const std::string text = first_rank_report(msg.str(), &root);
   throw CollectiveRunError(text.empty() ? "chemistry did not converge" : text);
 }
 
@@ -168,7 +164,7 @@ void HydroSolver::report_bad_state() {
   // Every rank is here (the check was an Allreduce): the lowest rank that found a bad cell
   // tells the others, and all throw the same error.
   int root;
-  const std::string text = first_rank_text(msg.str(), &root);
+  const std::string text = first_rank_report(msg.str(), &root);
   if (root < 0)  // the kernel flagged a rate the host scan does not reproduce
     throw CollectiveRunError("non-physical state found by the time-step check (signal speed beyond 1e300 1/s)");
   throw CollectiveRunError(text);
