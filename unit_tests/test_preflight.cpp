@@ -147,6 +147,11 @@ TEST(MemoryEstimate, ViewsMatchWhatTheRunAllocates) {
 // mesh of many small patches, where they are most of the memory.
 TEST(MemoryEstimate, MeshHostStructuresMatchTheHeap) {
   if (world_size() > 1) GTEST_SKIP() << "one-rank heap measurement";
+#if defined(__SANITIZE_ADDRESS__)
+  // mallinfo2 reports glibc's heap, which AddressSanitizer replaces with its own allocator
+  // (it reads 0 there); the Serial and OpenMP flavours run this measurement.
+  GTEST_SKIP() << "glibc heap statistics are not available under AddressSanitizer";
+#endif
   pbxshock::MeshSpec spec;
   spec.cells = {512, 512, 1};
   spec.patch_cells = {4, 4, 1};
