@@ -98,7 +98,14 @@ set_tests_properties(run.vacuum_finishes_with_the_limiter PROPERTIES TIMEOUT 120
 # restart bit for bit; random SIGKILLs never cost the run its last checkpoint; a failed
 # allocation during setup gives exit code 2; the same on 2 ranks. Scripts: unit_tests/scripts/,
 # each writing only under its folder of the build tree.
-foreach(script io_file_size_limit io_vanished_directory kill_restart setup_out_of_memory mpi2_failures)
+set(PBX_ROBUST_SCRIPTS io_file_size_limit io_vanished_directory kill_restart setup_out_of_memory mpi2_failures)
+if(PBX_SANITIZE)
+  # AddressSanitizer reserves terabytes of address space for its shadow memory at start-up, so
+  # a run under `ulimit -v` cannot start at all: the failed-allocation test runs in the Serial
+  # and OpenMP flavours only.
+  list(REMOVE_ITEM PBX_ROBUST_SCRIPTS setup_out_of_memory)
+endif()
+foreach(script IN LISTS PBX_ROBUST_SCRIPTS)
   add_test(NAME robust.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/${script}.sh
            $<TARGET_FILE:pbxshock> $<TARGET_FILE:pbx_compare_patch_files>
            ${CMAKE_CURRENT_BINARY_DIR}/test_output/robust_${script} ${PBX_MPIEXEC})
