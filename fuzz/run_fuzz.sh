@@ -9,7 +9,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
-case "$seconds" in ''|*[!0-9]*) echo "run_fuzz.sh: seconds must be a whole number, not '$seconds'" >&2; exit 2 ;; esac
+# (0 would mean "no limit" to libFuzzer.)
+case "$seconds" in ''|*[!0-9]*|0) echo "run_fuzz.sh: seconds must be a whole number >= 1, not '$seconds'" >&2; exit 2 ;; esac
 out=build/fuzz
 mkdir -p "$out/corpus" "$out/crashes"
 if ! command -v clang++ > /dev/null || [ -z "$(clang++ -print-file-name=libclang_rt.fuzzer-x86_64.a 2>/dev/null | grep /)" ]; then
@@ -44,7 +45,7 @@ grep -E '^stat::' "$out/fuzz.log" || true
 if [ "$status" -ne 0 ]; then
   grep -n -m1 -E 'ERROR: |BUG: |deadly signal|==[0-9]+==' "$out/fuzz.log" >&2 || true
   tail -60 "$out/fuzz.log" >&2
-  echo "run_fuzz.sh: FAIL: a crash after fuzzing; inputs in $out/crashes/ (log: $out/fuzz.log, exit $status)"
+  echo "run_fuzz.sh: FAIL: an input crashed while fuzzing; it is in $out/crashes/ (log: $out/fuzz.log, exit $status)"
   exit 1
 fi
 echo "run_fuzz.sh: PASS: ${seconds} s of fuzzing, no crash (corpus: $(ls "$out/corpus" | wc -l) entries in $out/corpus)"

@@ -14,7 +14,7 @@ for flavour in openmp serial sanitize; do
   echo "=== $flavour flavour: tests ==="
   # Under ASan the tests run several times slower (docs/building.md): a longer default limit.
   timeout=600
-  [ "$flavour" = sanitize ] && timeout=1800
+  [ "$flavour" = sanitize ] && timeout=900
   (cd "build/$flavour" && ctest --output-on-failure --timeout "$timeout") || status=1
 done
 echo "=== deck fuzzer: seed corpus and 60 s of fuzzing ==="
