@@ -6,16 +6,22 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMP_PROC_BIND=spread OMP_PLACES=threads
+# Elapsed wall time of each phase, so a CI log shows where its time goes (docs/building.md).
+phase_start=$SECONDS
+phase_done() { echo "=== $1: $((SECONDS - phase_start)) s (total $SECONDS s) ==="; phase_start=$SECONDS; }
 bash scripts/setup_deps.sh
+phase_done "dependencies"
 status=0
 for flavour in openmp serial sanitize; do
   echo "=== $flavour flavour: build ==="
   bash scripts/build.sh "$flavour"
+  phase_done "$flavour build"
   echo "=== $flavour flavour: tests ==="
   # Under ASan the tests run several times slower (docs/building.md): a longer default limit.
   timeout=600
   [ "$flavour" = sanitize ] && timeout=900
   (cd "build/$flavour" && ctest --output-on-failure --timeout "$timeout") || status=1
+  phase_done "$flavour tests"
 done
 echo "=== deck fuzzer: seed corpus and 60 s of fuzzing ==="
 if bash fuzz/run_fuzz.sh 60; then
@@ -24,4 +30,5 @@ else
   echo "=== deck fuzzer: FAIL (crash inputs in build/fuzz/crashes/) ==="
   status=1
 fi
+phase_done "fuzzer"
 exit $status

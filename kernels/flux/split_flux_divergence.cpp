@@ -176,8 +176,9 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
         // high-order flux, lane-wise so the EOS vectorises; limit only the lanes that fail.
         const Real c = 2 * limiter_dt * inv_dx;
         const int a = slot[2], b = slot[3];
-        bool fails[LANES];
-        bool any_fails = false;
+        // Branch-free (bitwise &, no early exit): with && and an `any` accumulated in this
+        // loop it did not vectorise ("control flow in loop") and cost a quarter of the step.
+        int fails[LANES];
         for (int l = 0; l < LANES; ++l) {
           Real fc[cons::count], qa[cons::count], fa[cons::count], qb[cons::count], fb[cons::count];
           for (int v = 0; v < cons::count; ++v) {
@@ -190,10 +191,12 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
           half_state(qb, fb, fc, c, ub);
           density_and_c2<F>(mat, ua, rho_a, c2_a);
           density_and_c2<F>(mat, ub, rho_b, c2_b);
-          fails[l] = !(rho_a >= positivity_margin * qa[cons::density] && c2_a >= positivity_margin * bulk_c2[a][l] &&
-                       rho_b >= positivity_margin * qb[cons::density] && c2_b >= positivity_margin * bulk_c2[b][l]);
-          any_fails |= fails[l];
+          const int ok = int(rho_a >= positivity_margin * qa[cons::density]) & int(c2_a >= positivity_margin * bulk_c2[a][l]) &
+                         int(rho_b >= positivity_margin * qb[cons::density]) & int(c2_b >= positivity_margin * bulk_c2[b][l]);
+          fails[l] = 1 - ok;
         }
+        int any_fails = 0;
+        for (int l = 0; l < LANES; ++l) any_fails |= fails[l];
         if (any_fails)
           for (int l = 0; l < LANES; ++l) {
             if (!fails[l]) continue;
