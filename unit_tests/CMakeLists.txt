@@ -94,11 +94,11 @@ add_test(NAME run.vacuum_finishes_with_the_limiter COMMAND bash -c
   "$<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_BINARY_DIR}/vacuum_1.xml -s Numerics/positivity_limiter=true -s Output/directory=${CMAKE_CURRENT_BINARY_DIR}/vacuum_limited 2>&1 | tail -2; test \${PIPESTATUS[0]} -eq 0")
 set_tests_properties(run.vacuum_finishes_with_the_limiter PROPERTIES TIMEOUT 120 ENVIRONMENT "${PBX_TEST_ENV}")
 # Runs that fail cleanly (issue 8): I/O failures mid-run (a file-size limit, a vanished output
-# directory) stop with exit code 3 and a message naming the file, leaving checkpoints that
+# directory, a full disk) stop with exit code 3 and a message naming the file, leaving checkpoints that
 # restart bit for bit; random SIGKILLs never cost the run its last checkpoint; a failed
 # allocation during setup gives exit code 2; the same on 2 ranks. Scripts: unit_tests/scripts/,
 # each writing only under its folder of the build tree.
-set(PBX_ROBUST_SCRIPTS io_file_size_limit io_vanished_directory kill_restart setup_out_of_memory mpi2_failures)
+set(PBX_ROBUST_SCRIPTS io_file_size_limit io_vanished_directory io_disk_full kill_restart setup_out_of_memory mpi2_failures)
 if(PBX_SANITIZE)
   # AddressSanitizer reserves terabytes of address space for its shadow memory at start-up, so
   # a run under `ulimit -v` cannot start at all: the failed-allocation test runs in the Serial
@@ -109,7 +109,7 @@ foreach(script IN LISTS PBX_ROBUST_SCRIPTS)
   add_test(NAME robust.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/${script}.sh
            $<TARGET_FILE:pbxshock> $<TARGET_FILE:pbx_compare_patch_files>
            ${CMAKE_CURRENT_BINARY_DIR}/test_output/robust_${script} ${PBX_MPIEXEC})
-  set_tests_properties(robust.${script} PROPERTIES TIMEOUT 300 ENVIRONMENT "${PBX_TEST_ENV}")
+  set_tests_properties(robust.${script} PROPERTIES TIMEOUT 300 ENVIRONMENT "${PBX_TEST_ENV}" SKIP_RETURN_CODE 77)
 endforeach()
 # The estimate against the allocations of a rank holding half the patches, and the rest of
 # test_preflight/test_io_failure, on 2 ranks.
