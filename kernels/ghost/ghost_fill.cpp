@@ -13,6 +13,9 @@ void fill_ghosts(const GhostMap& map, const Pack5& u) {
   const long ncell = long(u.extent(2)) * u.extent(3) * u.extent(4);
   const RealView1 recv = map.recv_buffer;
   const VarLayout vars = map.vars;
+  // A pack of scalar fields (levelsets: fewer components than a material state) is copied
+  // even at walls and pistons: the momentum flips and the piston velocity are a state's.
+  const bool state_ops = nv >= cons::count;
   Real* data = u.data();
   par_for_1d("fill_ghosts", map.size(), KOKKOS_LAMBDA(const long n) {
     const long dst = long(e(n, ghost_col::dst_patch)) * nv * ncell + e(n, ghost_col::dst_cell);
@@ -29,6 +32,7 @@ void fill_ghosts(const GhostMap& map, const Pack5& u) {
       const long src = long(src_patch) * nv * ncell + e(n, ghost_col::src_cell);
       for (int v = 0; v < nv; ++v) data[dst + v * ncell] = data[src + v * ncell];
     }
+    if (!state_ops) return;
     for (int d = 0; d < 3; ++d)
       if (ops & (1 << d)) {
         data[dst + cons::momentum(d) * ncell] *= -1.0;

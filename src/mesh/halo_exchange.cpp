@@ -2,11 +2,18 @@
 // views on Serial and OpenMP, and are real copies on a GPU build), then the ghost-fill kernel.
 #include <mpi.h>
 
+#include <stdexcept>
+#include <string>
+
 #include "mesh/halo_plan.hpp"
 
 namespace pbxshock {
 
 void exchange_halos(HaloPlan& plan, const Pack5& u) {
+  // The plan's buffers hold vars.nvar values per cell: a pack with more would overrun them.
+  if (int(u.extent(1)) > plan.map.vars.nvar)
+    throw std::logic_error("exchange_halos: a pack of " + std::to_string(u.extent(1)) +
+                           " variables through a halo plan built for " + std::to_string(plan.map.vars.nvar));
   if (!plan.sends.empty() || !plan.recvs.empty()) {
     const int nv = int(u.extent(1));
     pack_halo_sends(plan.send_entries, u, plan.send_buffer);

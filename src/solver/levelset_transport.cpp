@@ -1,0 +1,69 @@
+// Levelset transport and reinitialization as TVD-RK3 stages of the levelset kernels.
+#include "solver/levelset_transport.hpp"
+
+#include <algorithm>
+
+#include "levelset/levelset_advection.hpp"
+#include "levelset/reinitialization.hpp"
+#include "mesh/halo_plan.hpp"
+#include "update/rk3_stage.hpp"
+
+namespace pbxshock {
+
+LevelsetTransport::LevelsetTransport(Mesh& mesh, int count, const LevelsetSettings& settings)
+    : mesh_(mesh), settings_(settings) {
+  const PatchShape& s = mesh.shape();
+  const int np = mesh.num_local();
+  auto alloc = [&](const char* label) { return Pack5(std::string(label), np, count, s.total(2), s.total(1), s.total(0)); };
+  phi_ = alloc("levelsets");
+  start_ = alloc("levelsets_stage_start");
+  rate_ = alloc("levelsets_rate");
+  phi0_ = alloc("levelsets_before_reinit");
+  x0_ = RealView2("levelset_patch_corners", np, 3);
+  auto hx0 = Kokkos::create_mirror_view(x0_);
+  h_ = 1e300;
+  for (int p = 0; p < np; ++p)
+    for (int d = 0; d < 3; ++d) {
+      hx0(p, d) = mesh.geometry(p).x0[d];
+      if (d < s.dim) h_ = std::min(h_, mesh.geometry(p).dx[d]);
+    }
+  Kokkos::deep_copy(x0_, hx0);
+  band_ = settings.band_cells * h_;
+}
+
+void LevelsetTransport::fill_ghosts() { exchange_halos(mesh_.halo(), phi_); }
+
+void LevelsetTransport::fill(int component, const DeviceShape& shape) {
+  fill_signed_distance(shape, mesh_.shape(), x0_, mesh_.dx(), phi_, component);
+  clamp_outside_band(mesh_.shape(), phi_, component, band_);
+  fill_ghosts();
+}
+
+void LevelsetTransport::advance(int component, Real dt, const Pack5& velocity) {
+  for (int stage = 0; stage < 3; ++stage) {
+    fill_ghosts();
+    levelset_advection_rate(mesh_.shape(), mesh_.dx(), phi_, component, velocity, band_, rate_);
+    if (stage == 0) rk3_first_stage(dt, phi_, rate_, start_);
+    else rk3_combine(rk3_stage_weights[stage], dt, start_, rate_, phi_);
+  }
+  clamp_outside_band(mesh_.shape(), phi_, component, band_);
+  fill_ghosts();
+}
+
+void LevelsetTransport::reinitialize(int component) {
+  fill_ghosts();
+  Kokkos::deep_copy(phi0_, phi_);
+  const Real dtau = settings_.reinit_cfl * h_;
+  for (int it = 0; it < settings_.reinit_iterations; ++it)
+    for (int stage = 0; stage < 3; ++stage) {
+      if (stage > 0) fill_ghosts();
+      reinitialization_rate(mesh_.shape(), mesh_.dx(), phi0_, phi_, component, band_, rate_);
+      if (stage == 0) rk3_first_stage(dtau, phi_, rate_, start_);
+      else rk3_combine(rk3_stage_weights[stage], dtau, start_, rate_, phi_);
+    }
+  hold_far_cells_at_band(mesh_.shape(), mesh_.dx(), phi0_, phi_, component, band_);
+  clamp_outside_band(mesh_.shape(), phi_, component, band_);
+  fill_ghosts();
+}
+
+}  // namespace pbxshock

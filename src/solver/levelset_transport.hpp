@@ -1,0 +1,40 @@
+// Host driver of the levelsets on one mesh: a pack (patch, levelset, k, j, i) of signed
+// distances, their initial fill from shapes, TVD-RK3 transport with a given velocity in a
+// narrow band, and reinitialization to a signed distance. The ghost cells are filled through
+// the mesh's halo plan, whose buffers must hold at least as many values per cell as there are
+// levelsets.
+#pragma once
+#include "geometry/device_shape.hpp"
+#include "mesh/mesh.hpp"
+
+namespace pbxshock {
+
+struct LevelsetSettings {
+  Real band_cells = 6;          // narrow-band half-width, in cells of the smallest spacing
+  Real reinit_cfl = 0.3;        // pseudo-time step / smallest spacing
+  int reinit_iterations = 10;   // TVD-RK3 pseudo-time steps per reinitialization
+};
+
+class LevelsetTransport {
+ public:
+  LevelsetTransport(Mesh& mesh, int count, const LevelsetSettings& settings);
+
+  Pack5 phi() const { return phi_; }
+  Real band() const { return band_; }
+  // Levelset `component` from a shape's signed distance, then held to the band.
+  void fill(int component, const DeviceShape& shape);
+  // One TVD-RK3 step of dt with velocity (patch, direction, k, j, i), held constant over it.
+  void advance(int component, Real dt, const Pack5& velocity);
+  // settings.reinit_iterations pseudo-time steps toward a signed distance, contour held.
+  void reinitialize(int component);
+  void fill_ghosts();
+
+ private:
+  Mesh& mesh_;
+  LevelsetSettings settings_;
+  Real band_, h_;
+  RealView2 x0_;
+  Pack5 phi_, start_, rate_, phi0_;
+};
+
+}  // namespace pbxshock
