@@ -3,7 +3,9 @@
 // shocked state. For an ideal gas, the shock ahead of a piston of speed up moves at
 //   Us = (gamma+1)/4 up + sqrt(((gamma+1)/4 up)^2 + c0^2)    (Zel'dovich & Raizer, ch. I §15)
 // with p1 = p0 + rho0 Us up and rho1 = rho0 Us / (Us - up).
-// A 3D run of the same shock tube along z checks the direction-generic kernels in z.
+// The piston pushes gas in at the Rankine-Hugoniot state (Boundary/piston_inflow), so the gas
+// that entered is at rho1 too. A 3D run of the same shock tube along z checks the
+// direction-generic kernels in z.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,8 +17,9 @@
 namespace {
 
 testing_helpers::DeckBuilder piston_deck(const std::string& dir, const std::string& x_low, double piston_speed,
-                                         double gas_velocity) {
+                                         double gas_velocity, const std::string& inflow = "rankine_hugoniot") {
   return testing_helpers::small_deck(dir)
+      .set("Boundary/piston_inflow", inflow)
       .set("Time/end_time", 0.3)
       .set("Mesh/dimensions", 1)
       .set("Mesh/cells_x", 400)
@@ -50,11 +53,18 @@ TEST(Boundaries, PistonAndReflectingWallMatchRankineHugoniot) {
   const double front = us * t, inflow = up * t;
   EXPECT_NEAR(plateau(*piston, 4, 0.05, front - 0.05) / p1, 1.0, 5e-3);
   EXPECT_NEAR(plateau(*piston, 1, 0.05, front - 0.05) / up, 1.0, 5e-3);
-  // Density is checked in the gas that was in the domain at t = 0, x in [up t, Us t]. The gas
-  // that entered through the boundary (x < up t) carries the start-up entropy error of the
-  // zero-gradient inflow state: measured +2.0 % in density at this Up/c0 (docs/numerics.md).
+  // Density in the gas that was in the domain at t = 0, x in [up t, Us t], and in the gas that
+  // entered through the boundary (x < up t) in its Rankine-Hugoniot state: within 0.2 % (the
+  // issue's bound). The zero-gradient inflow state carries a start-up entropy error there:
+  // measured +2.0 % in density at this Up/c0 (docs/numerics.md).
   EXPECT_NEAR(plateau(*piston, 0, inflow + 0.05, front - 0.05) / rho1, 1.0, 5e-3);
-  std::cout << "piston inflow layer density error: " << plateau(*piston, 0, 0.05, inflow - 0.05) / rho1 - 1.0 << std::endl;
+  const double entered = plateau(*piston, 0, 0.02, inflow - 0.02) / rho1 - 1.0;
+  auto copied = testing_helpers::run_deck(piston_deck("piston_bc_zero_gradient", "piston", up, 0.0, "zero_gradient"), log);
+  const double entered_copied = plateau(*copied, 0, 0.02, inflow - 0.02) / rho1 - 1.0;
+  std::cout << "density of the gas that entered through the piston, against Rankine-Hugoniot: " << entered
+            << " (zero-gradient inflow: " << entered_copied << ")" << std::endl;
+  EXPECT_LT(std::fabs(entered), 2e-3);
+  EXPECT_GT(entered_copied, 1e-2);  // the error the Hugoniot inflow removes is there without it
   EXPECT_NEAR(plateau(*piston, 4, front + 0.05, 1.0), 1.0, 1e-6);  // undisturbed ahead
   // Wall: gas moving at -up into a wall at x = 0: the reflected shock moves at Us - up.
   auto wall = testing_helpers::run_deck(piston_deck("wall_bc", "reflecting", 0.0, -up), log);

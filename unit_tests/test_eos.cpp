@@ -4,6 +4,8 @@
 // Mie-Grueneisen EOS.
 #include <gtest/gtest.h>
 
+#include "eos/hugoniot.hpp"
+
 #include <cmath>
 #include <vector>
 
@@ -147,4 +149,30 @@ TEST(Eos, RoundTripsPressureEnergy) {
         EXPECT_NEAR(eos_pressure(m, r, e), p, 1e-12 * (std::fabs(p) + 1e10)) << int(m.kind);
       }
     }
+}
+
+// The Hugoniot point function (eos/hugoniot.hpp) against the closed form for a stiffened gas,
+// which is the ideal gas's with p -> p + p_inf (Zel'dovich & Raizer, ch. I §15):
+//   Us = (gamma+1)/4 up + sqrt(((gamma+1)/4 up)^2 + c0^2),  c0^2 = gamma (p0 + p_inf) / rho0,
+//   rho1 = rho0 Us / (Us - up),  p1 = p0 + rho0 Us up.
+TEST(Eos, HugoniotStateMatchesTheGasClosedForm) {
+  for (double p_inf : {0.0, 6e8}) {
+    EosParams m;
+    m.kind = p_inf > 0 ? EosKind::stiffened_gas : EosKind::ideal_gas;
+    m.gamma = p_inf > 0 ? 4.4 : 1.4;
+    m.p_inf = p_inf;
+    const double rho0 = p_inf > 0 ? 1000 : 1.2, p0 = 1e5;
+    for (double up : {10.0, 300.0, 2500.0}) {
+      const double c0 = std::sqrt(m.gamma * (p0 + p_inf) / rho0), a = (m.gamma + 1) / 4 * up;
+      const double us = a + std::sqrt(a * a + c0 * c0);
+      const HugoniotState h = hugoniot_state(m, rho0, eos_internal_energy(m, rho0, p0), up);
+      ASSERT_TRUE(h.found);
+      EXPECT_NEAR(h.us / us, 1.0, 1e-12) << p_inf << " " << up;
+      EXPECT_NEAR(h.rho / (rho0 * us / (us - up)), 1.0, 1e-12);
+      EXPECT_NEAR(h.p / (p0 + rho0 * us * up), 1.0, 1e-12);
+      EXPECT_NEAR(eos_pressure(m, h.rho, h.e) / h.p, 1.0, 1e-12);
+    }
+  }
+  EosParams gas;
+  EXPECT_FALSE(hugoniot_state(gas, 1.0, 2.5, 0.0).found);  // no piston speed, no shock
 }

@@ -5,7 +5,7 @@
 //   rho0 Us = rho1 (Us - Up),  p1 = p0 + rho0 Us Up,  e1 = e0 + (p1 + p0)(V0 - V1)/2
 // (Zel'dovich & Raizer, ch. I §15), by bisection on eta = 1 - rho0/rho1 for p(rho1, e1) = p1.
 // The shock speed comes from the front positions at t/2 and t, which cancels the start-up
-// offset of the front.
+// offset of the front. The material that entered through the piston is checked too.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -82,6 +82,12 @@ TEST_P(Hugoniot, ShockMatchesRankineHugoniot) {
   EXPECT_NEAR(us / rh.us, 1.0, 5e-3);
   EXPECT_NEAR(p1 / rh.p, 1.0, 5e-3);
   EXPECT_NEAR(rho1 / rh.rho, 1.0, 5e-3);
+  // The material the piston pushed in (x < Up t) enters in its Rankine-Hugoniot state
+  // (Boundary/piston_inflow): its density within 0.2 % (the zero-gradient inflow state put a
+  // start-up layer about 2 % too dense there).
+  const double entered = testing_helpers::mean_over(*sim, "density", 0.1 * c.up * t, 0.9 * c.up * t);
+  std::cout << "  density that entered through the piston: " << entered << " (RH " << rh.rho << ")" << std::endl;
+  EXPECT_NEAR(entered / rh.rho, 1.0, 2e-3);
 }
 
 INSTANTIATE_TEST_SUITE_P(Materials, Hugoniot,

@@ -8,7 +8,7 @@ namespace pbxshock {
 
 void fill_ghosts(const GhostMap& map, const Pack5& u) {
   const IntView2 e = map.entries;
-  const RealView1 side_velocity = map.side_velocity;
+  const RealView1 side_velocity = map.side_velocity, side_inflow = map.side_inflow;
   const int nv = int(u.extent(1));
   const long ncell = long(u.extent(2)) * u.extent(3) * u.extent(4);
   const RealView1 recv = map.recv_buffer;
@@ -45,13 +45,30 @@ void fill_ghosts(const GhostMap& map, const Pack5& u) {
       }
     const int piston = (ops & ghost_op::piston_mask) >> ghost_op::piston_shift;
     if (piston) {
-      // Prescribe the normal velocity, keep density and specific internal energy.
       const int side = piston - 1, d = side / 2;
       const Real rho = data[dst + cons::density * ncell];
-      const Real m_old = data[dst + cons::momentum(d) * ncell];
-      const Real m_new = rho * side_velocity(side);
-      data[dst + cons::momentum(d) * ncell] = m_new;
-      data[dst + cons::energy * ncell] += 0.5 * (m_new * m_new - m_old * m_old) / rho;
+      const Real rho_in = side_inflow(2 * side);
+      if (rho_in > 0) {
+        // The shocked inflow state: density and internal energy prescribed; every other
+        // density-weighted variable rescaled, so velocities, stresses and mass fractions stay
+        // the interior's; the normal velocity the piston's.
+        const Real ratio = rho_in / rho;
+        Real kinetic = 0;
+        for (int v = 0; v < nv; ++v)
+          if (v != cons::energy) data[dst + v * ncell] *= ratio;
+        data[dst + cons::momentum(d) * ncell] = rho_in * side_velocity(side);
+        for (int c = 0; c < 3; ++c) {
+          const Real m = data[dst + cons::momentum(c) * ncell];
+          kinetic += 0.5 * m * m / rho_in;
+        }
+        data[dst + cons::energy * ncell] = rho_in * side_inflow(2 * side + 1) + kinetic;
+      } else {
+        // Zero gradient: density and specific internal energy kept, the normal velocity set.
+        const Real m_old = data[dst + cons::momentum(d) * ncell];
+        const Real m_new = rho * side_velocity(side);
+        data[dst + cons::momentum(d) * ncell] = m_new;
+        data[dst + cons::energy * ncell] += 0.5 * (m_new * m_new - m_old * m_old) / rho;
+      }
     }
   });
 }

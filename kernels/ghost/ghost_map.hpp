@@ -13,7 +13,8 @@ constexpr int flip_x = 1 << 0;
 constexpr int flip_y = 1 << 1;
 constexpr int flip_z = 1 << 2;
 // Bits 3..5: 1 + index of the piston side (0..5 = x-,x+,y-,y+,z-,z+) whose prescribed velocity
-// replaces the normal velocity (zero gradient for everything else, internal energy kept).
+// replaces the normal velocity, and whose inflow density and internal energy (side_inflow)
+// replace the copied ones when set; tangential velocity, stresses and mass fractions copied.
 constexpr int piston_shift = 3;
 constexpr int piston_mask = 7 << piston_shift;
 // Bits 6..8: 1 + index of the free-surface side whose ghosts the solver releases to zero
@@ -34,6 +35,9 @@ constexpr int remote_source = -1;
 struct GhostMap {
   IntView2 entries;          // (n, ghost_col::count); cells are flat (k, j, i) offsets
   RealView1 side_velocity;   // (6): inflow normal velocity of each side's piston
+  // (12): per side, the density and specific internal energy a piston pushes in; density 0
+  // keeps the interior's (zero gradient).
+  RealView1 side_inflow;
   RealView1 recv_buffer;     // values received from other ranks
   // A reflecting wall negates the shear stresses with one index normal to it (xy, xz, yz).
   VarLayout vars;

@@ -15,9 +15,7 @@ void set_initial_state(const InitialCondition& ic, const MaterialModel& m, const
     Real x[3];
     for (int d = 0; d < 3; ++d) x[d] = x0(p, d) + (idx[d] + 0.5) * dx(p, d);
     const FlowState s = initial_state(ic, x);
-    const Real pure[tarver_species] = {1, 0, 0, 0};
-    const Real e = s.T > 0 ? eos_cold_energy(m.eos, s.rho) + thermal_energy(m.thermal, pure, s.T)
-                           : eos_internal_energy(m.eos, s.rho, s.p);
+    const Real e = initial_specific_energy(m, s);
     u(p, cons::density, k, j, i) = s.rho;
     Real kinetic = 0;
     for (int d = 0; d < 3; ++d) {

@@ -135,6 +135,14 @@ HaloPlan build_halo_plan(const Quadtree& tree, const PatchShape& shape, const Bo
     hv(side) = (side % 2 == 0 ? 1.0 : -1.0) * bc.piston_speed[side];
   }
   Kokkos::deep_copy(plan.map.side_velocity, hv);
+  plan.map.side_inflow = RealView1("piston_side_inflow", 12);
+  auto hi = Kokkos::create_mirror_view(plan.map.side_inflow);
+  for (int side = 0; side < 6; ++side) {
+    const bool set = bc.kind[side] == BoundaryKind::piston && bc.hugoniot_inflow;
+    hi(2 * side) = set ? bc.inflow_density[side] : 0.0;
+    hi(2 * side + 1) = set ? bc.inflow_energy[side] : 0.0;
+  }
+  Kokkos::deep_copy(plan.map.side_inflow, hi);
   return plan;
 }
 

@@ -2,6 +2,7 @@
 #include "run/run_config.hpp"
 
 #include "input/validate.hpp"
+#include "run/piston_inflow.hpp"
 
 namespace pbxshock {
 
@@ -29,6 +30,7 @@ RunConfig read_run_config(const Teuchos::ParameterList& user, Teuchos::Parameter
   c.boundaries = read_boundaries(p.sublist("Boundary"), c.mesh.dim);
   c.material = read_material(p.sublist("Material"), c.mesh.dim, c.time.end_time, &c.material_summary);
   c.initial = read_initial_condition(p.sublist("Initial Condition"), c.material, c.mesh.dim);
+  set_piston_inflow_states(c.boundaries, c.material, c.initial, c.mesh);
   c.output = read_output(p.sublist("Output"), p.sublist("Probes"), c.mesh);
   if (defaulted) *defaulted = p;
   return c;

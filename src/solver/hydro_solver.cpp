@@ -46,6 +46,24 @@ HydroSolver::HydroSolver(Mesh& mesh, const MaterialModel& material, const Scheme
   du_ = Pack5("rk3_du",  // zeroed: rk3_combine streams over its ghosts too
               np, nvar, s.total(2), s.total(1), s.total(0));
   if (needs_temperature(material)) temperature_ = Pack4("cell_temperature", np, s.total(2), s.total(1), s.total(0));
+  const BoundaryConditions& bc = mesh.boundaries();
+  for (int side = 0; side < 2 * s.dim; ++side) {
+    if (bc.kind[side] != BoundaryKind::piston || !bc.hugoniot_inflow || !(bc.inflow_density[side] > 0)) continue;
+    const int d = side / 2;
+    const double rho = bc.inflow_density[side], up = bc.piston_speed[side];
+    Real q[max_flux_variables] = {};
+    q[cons::density] = rho;
+    q[cons::momentum(d)] = rho * up;
+    q[cons::energy] = rho * bc.inflow_energy[side] + 0.5 * rho * up * up;
+    const Primitive w = primitive_from_conserved(flux_model(material), q);  // the kernels' own c^2 (c_L for solids)
+    // As the CFL kernel (reduce/cfl.hpp): sum_d (|u_d| + c_L) / dx_d.
+    double rate = 0;
+    for (int e = 0; e < s.dim; ++e) {
+      const double spacing = (mesh.spec().hi[e] - mesh.spec().lo[e]) / double(mesh.spec().cells[e]);
+      rate += ((e == d ? up : 0.0) + std::sqrt(std::max(w.c2, 0.0))) / spacing;
+    }
+    inflow_rate_ = std::max(inflow_rate_, rate);
+  }
 }
 
 void HydroSolver::fill_ghosts(const Pack5& u) {
@@ -57,6 +75,7 @@ double HydroSolver::stable_dt() {
   double local = max_signal_rate(material_, mesh_.shape(), conserved(), mesh_.dx()), rate = 0;
   MPI_Allreduce(&local, &rate, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   if (rate >= bad_state_rate) report_bad_state();
+  rate = std::max(rate, inflow_rate_);
   if (!(rate > 0)) throw RunError("stable_dt: the state has no signal speed (zero sound speed everywhere)");
   double dt = cfl_ / rate;
   // Explicit Maxwell relaxation: dt <= tau keeps -S/tau well inside RK3's stability interval.

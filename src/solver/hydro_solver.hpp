@@ -42,6 +42,9 @@ class HydroSolver {
   MaterialModel material_;
   SchemeParams scheme_;
   double cfl_, max_dt_;
+  // The signal rate (1/s) of the states pistons push in, which the time step must cover from
+  // the first step on, before any interior cell holds them.
+  double inflow_rate_ = 0;
   StatePacks state_;
   Pack5 u0_, du_;
   Pack4 temperature_;  // cell temperatures for conduction and the melt switch

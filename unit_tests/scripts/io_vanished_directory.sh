@@ -13,7 +13,14 @@ for _ in $(seq 600); do
   sleep 0.05
 done
 [ -e v/checkpoint_000010.h5 ] || { kill -9 $pid; cat v.log; fail "no first checkpoint"; }
-rm -rf v
+# rm -rf can lose a race with the run: a file created while it empties the directory leaves
+# the directory in place ("Directory not empty"), and the run then goes on. Retry until gone.
+for _ in $(seq 100); do
+  rm -rf v 2> /dev/null
+  [ -e v ] || break
+  sleep 0.01
+done
+[ -e v ] && { kill -9 $pid; fail "could not remove the output directory"; }
 # It must stop by itself within a minute (a hang would be killed and fail the test).
 for _ in $(seq 600); do
   kill -0 $pid 2> /dev/null || break

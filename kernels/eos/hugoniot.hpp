@@ -1,0 +1,49 @@
+// The shocked state on the Hugoniot of an EOS: the material at (rho0, e0), at rest, struck by
+// a piston moving at up, from the Rankine-Hugoniot jump conditions (Zel'dovich & Raizer,
+// "Physics of Shock Waves", ch. I §15):
+//   rho0 Us = rho1 (Us - up),  p1 = p0 + rho0 Us up,  e1 = e0 + (p1 + p0)(1/rho0 - 1/rho1) / 2,
+// closed by the EOS, p1 = p(rho1, e1). With the compression eta = 1 - rho0/rho1 (so Us = up /
+// eta) the residual p(rho1, e1) - p1 runs from -infinity at eta -> 0 to positive at strong
+// compression for the EOS here; the root is bracketed going up from weak compression and
+// bisected.
+#pragma once
+#include "eos/eos.hpp"
+
+namespace pbxshock {
+
+struct HugoniotState {
+  Real rho = 0, e = 0, p = 0, us = 0;
+  bool found = false;  // false: no root in (0, 1 - 1e-6) (the EOS cannot hold this shock)
+};
+
+KOKKOS_INLINE_FUNCTION HugoniotState hugoniot_state(const EosParams& eos, Real rho0, Real e0, Real up) {
+  const Real p0 = eos_pressure(eos, rho0, e0);
+  HugoniotState s;
+  auto residual = [&](Real eta, HugoniotState& out) {
+    out.us = up / eta;
+    out.rho = rho0 / (1 - eta);
+    out.p = p0 + rho0 * out.us * up;
+    out.e = e0 + 0.5 * (out.p + p0) * eta / rho0;
+    return eos_pressure(eos, out.rho, out.e) - out.p;
+  };
+  if (!(up > 0)) return s;
+  // The first sign change going up from weak compression is the physical root: some EOS have
+  // a limit compression (Us-Up: eta < 1/s), beyond which the residual means nothing. Grow the
+  // bracket by 1.25 from 1e-9 (about 90 evaluations to the top).
+  Real lo = 0, hi = 1e-9;
+  while (!(residual(hi, s) > 0)) {
+    lo = hi;
+    hi *= 1.25;
+    if (hi > 1 - 1e-6) return s;
+  }
+  for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
+    const Real mid = 0.5 * (lo + hi);
+    if (residual(mid, s) > 0) hi = mid;
+    else lo = mid;
+  }
+  residual(0.5 * (lo + hi), s);
+  s.found = true;
+  return s;
+}
+
+}  // namespace pbxshock
