@@ -46,6 +46,34 @@ TEST(Melting, MeltTemperatureHandValues) {
   EXPECT_NEAR(liquid_viscosity(a, 1200.0, 0.0), 0.15355769534074046, 1e-12);
 }
 
+TEST(Melting, NoMeltingOfColdHmxInTension) {
+  // Tension: Tm is held at Tm0 = 551 K below p_ref = 0 (docs/materials.md); the compression
+  // law, followed there, would give 0 K below -0.305 GPa (and NaN from the power).
+  const MeltParams mp;
+  for (double p : {-1e-3, -0.1e9, -0.305e9, -1e9, -5e9}) EXPECT_EQ(melt_temperature(mp, p), 551.0) << p;
+  EXPECT_NEAR(melt_temperature(mp, 1e-3), 551.0, 1e-6);  // continuous at p_ref
+  // A cold crystal (300 K) stretched to about -1 GPa keeps its deviatoric stress and has no
+  // liquid viscosity.
+  const MaterialModel m = melting_hmx(ViscosityLaw::constant);
+  const double S[4] = {50e6, -30e6, -20e6, 40e6};
+  double rho = 1900;
+  Real q[9];
+  for (int it = 0; it < 200; ++it) {  // the density of -1 GPa at 300 K, by fixed-point steps
+    still_cell(m, rho, 300.0, S, q);
+    const double p = eos_pressure(m.eos, rho, q[4] / q[0]);
+    rho *= 1 - (p + 1e9) / 1e11;  // relaxes p toward -1 GPa (dp/drho rho ~ 1.6e10 Pa: contracts)
+  }
+  still_cell(m, rho, 300.0, S, q);
+  const double p = eos_pressure(m.eos, rho, q[4] / q[0]);
+  ASSERT_NEAR(p, -1e9, 1e7);
+  constrain_cell_stress(m, q);
+  EXPECT_NE(q[5], 0.0);  // still solid: S kept (within yield, so unchanged)
+  EXPECT_NEAR(q[5] / rho, S[0], 1e-6 * S[0]);
+  EXPECT_EQ(cell_viscosity(m, 300.0, p), 0.0);
+  // Hot enough to melt at zero pressure, it melts in tension too.
+  EXPECT_GT(cell_viscosity(m, 600.0, p), 0.0);
+}
+
 TEST(Melting, CellSwitchesToLiquidAboveTm) {
   const MaterialModel m = melting_hmx(ViscosityLaw::constant);
   // At 1780 kg/m3 (expanded HMX) the pressure stays low enough for Tm to be crossed.
@@ -55,7 +83,7 @@ TEST(Melting, CellSwitchesToLiquidAboveTm) {
     Real q[9];
     still_cell(m, rho, T, S, q);
     const double e = q[4] / q[0], p = eos_pressure(m.eos, rho, e);
-    const double Tm = 551.0 * std::pow(1 + p / 0.305e9, 1 / 3.27);
+    const double Tm = p > 0 ? 551.0 * std::pow(1 + p / 0.305e9, 1 / 3.27) : 551.0;  // held at Tm0 in tension
     constrain_cell_stress(m, q);
     const bool liquid = T > Tm;
     std::cout << "T " << T << " K, p " << p << " Pa, Tm " << Tm << " K: " << (liquid ? "liquid" : "solid") << std::endl;

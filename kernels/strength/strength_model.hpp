@@ -48,10 +48,14 @@ KOKKOS_FORCEINLINE_FUNCTION Real shear_modulus(const StrengthParams& s) {
   return g;
 }
 
-// Tm(p) = Tm0 (1 + (p - p_ref)/a)^(1/c), SPEC §2.1; below p_ref - a the base is clipped at 0.
+// Tm(p) = Tm0 (1 + (p - p_ref)/a)^(1/c) in compression (SPEC §2.1), and Tm0 in tension
+// (p < p_ref). The law is a fit to compression data; followed into tension it reaches 0 K at
+// p_ref - a (-0.305 GPa for HMX), so any crystal in that much tension (release waves, free
+// surfaces) would "melt" at once and lose its strength. Held at Tm0, a crystal in tension
+// melts only where it is hot enough to melt at p_ref (docs/materials.md).
 KOKKOS_INLINE_FUNCTION Real melt_temperature(const MeltParams& m, Real p) {
-  const Real base = 1.0 + (p - m.p_ref) / m.a;
-  return m.Tm0 * math::pow(base > 0 ? base : 0.0, 1.0 / m.c);
+  if (!(p > m.p_ref)) return m.Tm0;
+  return m.Tm0 * math::pow(1.0 + (p - m.p_ref) / m.a, 1.0 / m.c);
 }
 
 // The liquid viscosity law; the Arrhenius default mu_ref exp(E/R (1/T - 1/T_ref)).
