@@ -23,13 +23,15 @@ inline pbxshock::MaterialModel hmx_elastic_plastic() {
 }
 
 // One 8 x 8 patch over 8 um x 8 um (2D, outflow), laid out for the material's variables.
-inline std::unique_ptr<pbxshock::Mesh> single_patch_mesh(const pbxshock::MaterialModel& m) {
+// One patch of 1 um cells: 8 x 8 in 2D, 4 x 4 x 4 in 3D.
+inline std::unique_ptr<pbxshock::Mesh> single_patch_mesh(const pbxshock::MaterialModel& m, int dim = 2) {
   using namespace pbxshock;
   MeshSpec spec;
-  spec.dim = 2;
-  spec.cells = {8, 8, 1};
-  spec.patch_cells = {8, 8, 1};
-  spec.hi = {8e-6, 8e-6, 1};
+  spec.dim = dim;
+  const long n = dim == 3 ? 4 : 8;
+  spec.cells = {n, n, dim == 3 ? n : 1};
+  spec.patch_cells = {int(n), int(n), dim == 3 ? int(n) : 1};
+  spec.hi = {n * 1e-6, n * 1e-6, dim == 3 ? n * 1e-6 : 1.0};
   BoundaryConditions bc;
   return std::make_unique<Mesh>(spec, bc, 0, 1, m.vars);
 }

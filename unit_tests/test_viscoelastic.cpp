@@ -45,35 +45,39 @@ TEST(Maxwell, BoxSpectrumAndLumpingByHand) {
   EXPECT_NEAR(v.viscosity, (1e9 - 2e6) / 22 * 1e-11, 1e-18);
 }
 
-TEST(Maxwell, ShearRampReproducesTheSeries) {
-  // One 8 x 8 patch; the velocity u_x = gdot y is set in every cell, ghosts included, so the
-  // central-difference gradient is exact. The branch stresses are advanced with RK4 on the
-  // kernel's rate; density and velocity are held (the kernel adds no rate to them here).
+namespace {
+// A shear-strain ramp in the plane (a, b): the velocity u_a = gdot x_b is set in every cell of
+// one patch, ghosts included, so the central-difference gradient is exact. The branch
+// stresses are advanced with RK4 (step h) on the kernel's rate; density and velocity are held
+// (the kernel adds no rate to them here). S_ab is checked against the series, and the
+// components with the third axis against 0.
+void shear_ramp_matches_series(int dim, int a, int b, double h) {
   MaterialModel m;
   m.eos.kind = EosKind::us_up;
   m.eos.rho0 = 1190;
   LumpingRule none;
   none.enabled = false;
   m.strength = lump_spectrum(box_spectrum(22, 1e9, 2e6, 1e-11, 1e10), none, nullptr);
-  m.vars = make_layout(2, m.strength.n_branches, false);
-  const auto mesh_ptr = testing_helpers::single_patch_mesh(m);
+  m.vars = make_layout(dim, m.strength.n_branches, false);
+  const auto mesh_ptr = testing_helpers::single_patch_mesh(m, dim);
   const Mesh& mesh = *mesh_ptr;
   const auto& s = mesh.shape();
   const int nv = m.vars.nvar;
-  Pack5 u("u", 1, nv, s.total(2), s.total(1), s.total(0)), du("du", 1, nv, s.total(2), s.total(1), s.total(0));
-  Pack5 k[4], w("w", 1, nv, s.total(2), s.total(1), s.total(0));
-  for (auto& kk : k) kk = Pack5("k", 1, nv, s.total(2), s.total(1), s.total(0));
-  const double rho = 1190, gdot = 1e7, t_ramp = 1e-13, h = 1e-14;
+  auto pack = [&](const char* label) { return Pack5(std::string(label), 1, nv, s.total(2), s.total(1), s.total(0)); };
+  Pack5 u = pack("u"), k[4], w = pack("w");
+  for (auto& kk : k) kk = pack("k");
+  const double rho = 1190, gdot = 1e7, t_ramp = 1e-13;
   auto set_velocity = [&](Pack5& v, double rate) {
     auto hv = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-    for (int j = 0; j < s.total(1); ++j)
-      for (int i = 0; i < s.total(0); ++i) {
-        const double y = (j - s.ng[1] + 0.5) * 1e-6;
-        hv(0, cons::density, 0, j, i) = rho;
-        hv(0, cons::mom_x, 0, j, i) = rho * rate * y;
-        hv(0, cons::mom_y, 0, j, i) = 0;
-        hv(0, cons::energy, 0, j, i) = rho * 1e4 + 0.5 * rho * rate * y * rate * y;
-      }
+    for (int kk = 0; kk < s.total(2); ++kk)
+      for (int j = 0; j < s.total(1); ++j)
+        for (int i = 0; i < s.total(0); ++i) {
+          const int idx[3] = {i - s.ng[0], j - s.ng[1], kk - s.ng[2]};
+          const double xb = (idx[b] + 0.5) * 1e-6, ua = rate * xb;
+          hv(0, cons::density, kk, j, i) = rho;
+          for (int d = 0; d < 3; ++d) hv(0, cons::momentum(d), kk, j, i) = d == a ? rho * ua : 0.0;
+          hv(0, cons::energy, kk, j, i) = rho * 1e4 + 0.5 * rho * ua * ua;
+        }
     Kokkos::deep_copy(v, hv);
   };
   set_velocity(u, gdot);
@@ -81,6 +85,12 @@ TEST(Maxwell, ShearRampReproducesTheSeries) {
   auto rate = [&](const Pack5& state, const Pack5& out) {
     Kokkos::deep_copy(out, 0.0);
     add_stress_rate(m, s, state, no_temperature, mesh.dx(), out);
+  };
+  auto for_stress_cells = [&](auto&& f) {
+    for (int v = cons::count; v < nv; ++v)
+      for (int kk = 0; kk < s.total(2); ++kk)
+        for (int j = 0; j < s.total(1); ++j)
+          for (int i = 0; i < s.total(0); ++i) f(v, kk, j, i);
   };
   auto rk4_step = [&]() {
     // Only the stress variables change: w = u + c h k_prev on them, hydro copied.
@@ -90,9 +100,7 @@ TEST(Maxwell, ShearRampReproducesTheSeries) {
       if (st > 0) {
         auto hw = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), w);
         auto hk = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), k[st - 1]);
-        for (int v = cons::count; v < nv; ++v)
-          for (int j = 0; j < s.total(1); ++j)
-            for (int i = 0; i < s.total(0); ++i) hw(0, v, 0, j, i) += c[st] * h * hk(0, v, 0, j, i);
+        for_stress_cells([&](int v, int kk, int j, int i) { hw(0, v, kk, j, i) += c[st] * h * hk(0, v, kk, j, i); });
         Kokkos::deep_copy(w, hw);
       }
       rate(w, k[st]);
@@ -100,10 +108,9 @@ TEST(Maxwell, ShearRampReproducesTheSeries) {
     auto hu = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
     Kokkos::View<Real*****, Layout, Kokkos::HostSpace> hk[4];
     for (int st = 0; st < 4; ++st) hk[st] = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), k[st]);
-    for (int v = cons::count; v < nv; ++v)
-      for (int j = 0; j < s.total(1); ++j)
-        for (int i = 0; i < s.total(0); ++i)
-          hu(0, v, 0, j, i) += h / 6 * (hk[0](0, v, 0, j, i) + 2 * hk[1](0, v, 0, j, i) + 2 * hk[2](0, v, 0, j, i) + hk[3](0, v, 0, j, i));
+    for_stress_cells([&](int v, int kk, int j, int i) {
+      hu(0, v, kk, j, i) += h / 6 * (hk[0](0, v, kk, j, i) + 2 * hk[1](0, v, kk, j, i) + 2 * hk[2](0, v, kk, j, i) + hk[3](0, v, kk, j, i));
+    });
     Kokkos::deep_copy(u, hu);
   };
   double t = 0;
@@ -112,25 +119,43 @@ TEST(Maxwell, ShearRampReproducesTheSeries) {
   set_velocity(u, 0.0);  // hold the strain: gamma = gdot t_ramp = 1e-6
   const double checks[] = {1e-13, 1e-12, 1e-11, 3e-11, 1e-10};
   int next = 0;
-  const int xy = m.vars.stress(0, 3) - m.vars.stress(0, 0);
+  const int ab = stress_component(a, b);
+  const int ci = s.ng[0] + 2, cj = s.ng[1] + 2, ck = dim == 3 ? s.ng[2] + 2 : 0;
   while (next < 5) {
     if (t >= checks[next] - 0.5 * h) {
       auto hu = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
-      double S = 0, exact = 0;
-      for (int b = 0; b < m.strength.n_branches; ++b) {
-        S += hu(0, m.vars.stress(b, 0) + xy, 0, 4, 4) / rho;
-        const double r = m.strength.inv_tau[b];
-        exact += r == 0 ? m.strength.G[b] * gdot * t_ramp
-                        : -m.strength.G[b] * gdot / r * std::expm1(-t_ramp * r) * std::exp(-(t - t_ramp) * r);
+      double S = 0, exact = 0, other = 0;
+      for (int br = 0; br < m.strength.n_branches; ++br) {
+        S += hu(0, m.vars.stress(br, ab), ck, cj, ci) / rho;
+        // The components with the third axis c: the shear's rotation mixes a and b only (the
+        // Jaumann terms give S_aa and S_bb at second order in gamma), so these stay exactly 0.
+        const int c = 3 - a - b;
+        for (int d : {a, b, c})
+          if (dim == 3 || d == c) other = std::max(other, std::fabs(hu(0, m.vars.stress(br, stress_component(d, c)), ck, cj, ci)) / rho);
+        const double r = m.strength.inv_tau[br];
+        exact += r == 0 ? m.strength.G[br] * gdot * t_ramp
+                        : -m.strength.G[br] * gdot / r * std::expm1(-t_ramp * r) * std::exp(-(t - t_ramp) * r);
       }
-      std::cout << "t " << t << " s: S_xy / gamma = " << S / (gdot * t_ramp) << " Pa (series " << exact / (gdot * t_ramp)
-                << ")" << std::endl;
+      std::cout << dim << "D, plane " << a << b << ", t " << t << " s: S / gamma = " << S / (gdot * t_ramp)
+                << " Pa (series " << exact / (gdot * t_ramp) << ")" << std::endl;
       EXPECT_NEAR(S / exact, 1.0, 1e-6) << "t " << t;
+      EXPECT_EQ(other, 0.0);
       ++next;
     }
     rk4_step();
     t += h;
   }
+}
+}  // namespace
+
+TEST(Maxwell, ShearRampReproducesTheSeries) { shear_ramp_matches_series(2, 0, 1, 1e-14); }
+
+// The same in 3D in each of the three shear planes (issue 11): the stress components xy, xz
+// and yz through the 3D stress-rate kernel. RK4 at 1e-13 s (tau_min / 100) keeps it short.
+TEST(Maxwell, ShearRampReproducesTheSeriesInEveryPlaneIn3D) {
+  shear_ramp_matches_series(3, 0, 1, 1e-13);
+  shear_ramp_matches_series(3, 0, 2, 1e-13);
+  shear_ramp_matches_series(3, 1, 2, 1e-13);
 }
 
 TEST(Maxwell, LumpedMatchesFullOnAShock) {
