@@ -1,6 +1,8 @@
 // Kernel of the stress sources and the viscous stress divergence. The viscous flux is the
-// central difference of cell-centred stresses (2 dx wide): conservative, second order, and
-// only computed where the model has a viscosity.
+// difference of compact face tractions (one cell wide across the face): conservative, second
+// order, and only computed where the model has a viscosity. The earlier central difference of
+// cell-centred stresses (two cells wide) had 4 times its error (ViscousStress.* measures both
+// figures; docs/materials.md).
 #include "stress/stress_rate.hpp"
 
 #include "core/par_for.hpp"
@@ -25,15 +27,32 @@ KOKKOS_INLINE_FUNCTION Real cell_pressure(const MaterialModel& m, const Pack5& u
   return eos_pressure(m.eos, c.rho, c.e);
 }
 
-// Viscous stress 2 eta D^d of a cell, row `row` (the components acting on faces normal to row).
-KOKKOS_INLINE_FUNCTION void viscous_row(const MaterialModel& m, const Pack5& u, const Pack4& T, int p, int k, int j, int i,
-                                        int dim, const Real* h, int row, Real* s) {
-  Real L[3][3], D[3][3], W[3][3];
-  velocity_gradient(u, p, k, j, i, dim, h, L);
-  strain_rates(L, D, W);
+KOKKOS_INLINE_FUNCTION Real cell_eta(const MaterialModel& m, const Pack5& u, const Pack4& T, int p, int k, int j, int i) {
   const Real Tc = m.strength.melt.enabled ? T(p, k, j, i) : 0.0;
-  const Real eta = cell_viscosity(m, Tc, m.strength.melt.enabled ? cell_pressure(m, u, p, k, j, i) : 0.0);
-  for (int a = 0; a < 3; ++a) s[a] = 2.0 * eta * D[a][row];
+  return cell_viscosity(m, Tc, m.strength.melt.enabled ? cell_pressure(m, u, p, k, j, i) : 0.0);
+}
+
+// The viscous traction on the face between cell (k, j, i) and its neighbour along +x_b: the
+// row b of 2 eta D^d at the face, and the face velocity for its work. Compact: the normal
+// derivatives du_a/dx_b are the one-cell differences across the face, the tangential ones the
+// mean of the two cells' central differences, eta the mean of the two cells'. Both cells
+// beside a face call this with the same arguments, so the flux is conservative bit for bit.
+KOKKOS_INLINE_FUNCTION void viscous_face_row(const MaterialModel& m, const Pack5& u, const Pack4& T, int p, int k, int j,
+                                             int i, int dim, const Real* h, int b, Real* s, Real* face_velocity) {
+  const int di = b == 0, dj = b == 1, dk = b == 2;
+  Real L0[3][3], L1[3][3], L[3][3], D[3][3], W[3][3];
+  velocity_gradient(u, p, k, j, i, dim, h, L0);
+  velocity_gradient(u, p, k + dk, j + dj, i + di, dim, h, L1);
+  for (int a = 0; a < 3; ++a)
+    for (int c = 0; c < 3; ++c) L[a][c] = 0.5 * (L0[a][c] + L1[a][c]);
+  for (int a = 0; a < 3; ++a) {
+    const Real ua = cell_velocity(u, p, a, k, j, i), ub = cell_velocity(u, p, a, k + dk, j + dj, i + di);
+    if (a < dim) L[a][b] = (ub - ua) / h[b];
+    face_velocity[a] = 0.5 * (ua + ub);
+  }
+  strain_rates(L, D, W);
+  const Real eta = 0.5 * (cell_eta(m, u, T, p, k, j, i) + cell_eta(m, u, T, p, k + dk, j + dj, i + di));
+  for (int a = 0; a < 3; ++a) s[a] = 2.0 * eta * D[a][b];
 }
 
 // NB, NS, DIM: the branch count, stress components and dimension when fixed at compile time
@@ -69,17 +88,18 @@ void launch_stress_rate(const MaterialModel& m, const PatchShape& shape, const P
       }
     }
     if (!viscous) return;
-    // d(rho u_a)/dt += d(2 eta D_ab)/dx_b ; d(rho E)/dt += d(2 eta D_ab u_a)/dx_b
+    // d(rho u_a)/dt += d(2 eta D_ab)/dx_b ; d(rho E)/dt += d(2 eta D_ab u_a)/dx_b, as
+    // differences of the face tractions.
     for (int b = 0; b < dim; ++b) {
       const int di = b == 0, dj = b == 1, dk = b == 2;
-      Real sp[3], sm[3];
-      viscous_row(m, u, temperature, p, k + dk, j + dj, i + di, dim, h, b, sp);
-      viscous_row(m, u, temperature, p, k - dk, j - dj, i - di, dim, h, b, sm);
-      const Real inv = 0.5 / h[b];
+      Real sp[3], sm[3], up[3], um[3];
+      viscous_face_row(m, u, temperature, p, k, j, i, dim, h, b, sp, up);
+      viscous_face_row(m, u, temperature, p, k - dk, j - dj, i - di, dim, h, b, sm, um);
+      const Real inv = 1.0 / h[b];
       Real work = 0;
       for (int a = 0; a < 3; ++a) {
         du(p, cons::momentum(a), k, j, i) += (sp[a] - sm[a]) * inv;
-        work += sp[a] * cell_velocity(u, p, a, k + dk, j + dj, i + di) - sm[a] * cell_velocity(u, p, a, k - dk, j - dj, i - di);
+        work += sp[a] * up[a] - sm[a] * um[a];
       }
       du(p, cons::energy, k, j, i) += work * inv;
     }
