@@ -99,6 +99,7 @@ double front(const std::multimap<double, double>& f, double level) {
 }
 }  // namespace
 
+// One rank only (the comparisons read rank-local cells); not in mpi2.physics_tests.
 TEST(ElasticPlastic, PistonAlongXInOneAndTwoDimensionsAndAlongZInThree) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "three runs of 1000 to 9000 cells for 2000 steps: 45 s with OpenMP, too slow under ASan";
