@@ -17,6 +17,7 @@
 
 #include "run_helpers.hpp"
 #include "test_paths.hpp"
+#include "sanitizer_skip.hpp"
 
 using namespace pbxshock;
 
@@ -101,9 +102,7 @@ double front(const std::multimap<double, double>& f, double level) {
 
 // One rank only (the comparisons read rank-local cells); not in mpi2.physics_tests.
 TEST(ElasticPlastic, PistonAlongXInOneAndTwoDimensionsAndAlongZInThree) {
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "three runs of 1000 to 9000 cells for 2000 steps: 45 s with OpenMP, too slow under ASan";
-#endif
+  PBX_SKIP_UNDER_ASAN("three runs of 1000 to 9000 cells for 2000 steps: 51 s with OpenMP");
   // ExactPack's states (unit_tests/data/ep_piston_up100_t1.2us.csv, test_elastic_plastic.cpp):
   // precursor u 29.57 m/s; plateau p 1.44555 GPa, u 100 m/s, S_nn -173.33 MPa.
   const double t = 1.2e-6, c_elastic = 6520.660, c_plastic = 5505.528;

@@ -16,6 +16,7 @@
 #include "input/validate.hpp"
 #include "levelset/hj_eno3.hpp"
 #include "solver/levelset_transport.hpp"
+#include "sanitizer_skip.hpp"
 
 using namespace pbxshock;
 
@@ -143,6 +144,7 @@ TEST(Levelset, HjEno3DerivativesAreExactOnCubics) {
 }
 
 TEST(Levelset, ZalesakDiskAfterOneRotation) {
+  PBX_SKIP_UNDER_ASAN("two rotations of 10^4 and 4 10^4 cells: 11 s with OpenMP");
   const ZalesakResult coarse = rotate_slotted_disk(100), fine = rotate_slotted_disk(200);
   std::printf("Zalesak disk, one rotation: 100^2 area error %.3e shape error %.3f; 200^2 area error %.3e shape error %.3f\n",
               coarse.area_error, coarse.shape_error, fine.area_error, fine.shape_error);

@@ -23,6 +23,7 @@
 #include "deck_builder.hpp"
 #include "exact_riemann.hpp"
 #include "run_helpers.hpp"
+#include "sanitizer_skip.hpp"
 
 namespace {
 
@@ -202,6 +203,7 @@ TEST(Positivity, WoodwardColellaBlastWaves) {
 }
 
 TEST(Positivity, SedovBlastWithNearVacuumCentre) {
+  PBX_SKIP_UNDER_ASAN("a 96^2 blast to t = 0.6: 81 s under ASan");
   // A quarter of the cylindrical blast: E = 1 per unit length (E/4 here) deposited as pressure
   // in the cells whose centre lies within 2.5 cells of the corner, rho = 1, ambient p = 1e-6,
   // reflecting walls on the symmetry axes, gamma 1.4, to t = 0.6 (shock radius ~0.8). The

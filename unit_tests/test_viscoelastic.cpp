@@ -15,6 +15,7 @@
 #include "test_paths.hpp"
 #include "solver/maxwell_spectrum.hpp"
 #include "stress/stress_rate.hpp"
+#include "sanitizer_skip.hpp"
 
 using namespace pbxshock;
 
@@ -159,6 +160,7 @@ TEST(Maxwell, ShearRampReproducesTheSeriesInEveryPlaneIn3D) {
 }
 
 TEST(Maxwell, LumpedMatchesFullOnAShock) {
+  PBX_SKIP_UNDER_ASAN("two shock runs with 23 and 7 branches: 10 s with OpenMP, 165 s under ASan");
   std::unique_ptr<Simulation> run[2];
   std::ostringstream log;
   for (int lumped = 0; lumped < 2; ++lumped) {
