@@ -18,6 +18,19 @@ fail() {
   exit 1
 }
 
+# remove_while_written DIR PID: removes DIR, which the run PID is writing into. rm -rf can
+# lose a race with the run: a file created while it empties the directory leaves the
+# directory in place ("Directory not empty"), and the run goes on. Retry until it is gone.
+remove_while_written() {
+  for _ in $(seq 100); do
+    rm -rf "$1" 2> /dev/null
+    [ -e "$1" ] || return 0
+    sleep 0.01
+  done
+  kill -9 "$2"
+  fail "could not remove $1"
+}
+
 # deck FILE DIR STEPS CHECKPOINT_EVERY FIELD_INTERVAL RESTART_FROM PROBE_POINTS CELLS
 # A periodic 2D Riemann problem of four quadrants: shocks cross patch and rank boundaries.
 # PROBE_POINTS 0 writes no probe; RESTART_FROM "" starts afresh.

@@ -6,21 +6,15 @@ source "$(dirname "$0")/common.sh"
 deck v.xml v 100000 10 0 "" 0 64
 "$PBX" v.xml > v.log 2>&1 &
 pid=$!
-# Wait for the first checkpoint: the run is past its setup and writing.
-for _ in $(seq 600); do
+# Wait for the first checkpoint: the run is past its setup and writing (up to 120 s: a
+# loaded machine can take tens of seconds to start it).
+for _ in $(seq 2400); do
   [ -e v/checkpoint_000010.h5 ] && break
   kill -0 $pid 2> /dev/null || break
   sleep 0.05
 done
 [ -e v/checkpoint_000010.h5 ] || { kill -9 $pid; cat v.log; fail "no first checkpoint"; }
-# rm -rf can lose a race with the run: a file created while it empties the directory leaves
-# the directory in place ("Directory not empty"), and the run then goes on. Retry until gone.
-for _ in $(seq 100); do
-  rm -rf v 2> /dev/null
-  [ -e v ] || break
-  sleep 0.01
-done
-[ -e v ] && { kill -9 $pid; fail "could not remove the output directory"; }
+remove_while_written v $pid
 # It must stop by itself within a minute (a hang would be killed and fail the test).
 for _ in $(seq 600); do
   kill -0 $pid 2> /dev/null || break

@@ -33,12 +33,14 @@ exactly_once file.log 'pbxshock: input error: Output/directory: "a_file" exists 
 deck v.xml v 100000 10 0 "" 0 64
 mpi2 v.xml > v.log 2>&1 &
 pid=$!
-for _ in $(seq 600); do
+# Up to 120 s for the first checkpoint: starting 2 ranks on a loaded machine can take long.
+for _ in $(seq 2400); do
   [ -e v/checkpoint_000010.h5 ] && break
+  kill -0 $pid 2> /dev/null || break
   sleep 0.05
 done
 [ -e v/checkpoint_000010.h5 ] || { kill $pid; cat v.log; fail "no first checkpoint"; }
-rm -rf v
+remove_while_written v $pid
 wait $pid
 code=$?
 cat v.log
