@@ -76,11 +76,10 @@ Curve Curve::part(Real t0, Real t1) const {
 BoundaryPiece Curve::piece() const {
   BoundaryPiece b;
   b.kind = kind;
-  const auto a = at(0), e = at(1);
+  // A segment's ends as stored (at(1) = p0 + (p1 - p0) may differ from p1 by round-off).
+  const auto a = kind == PieceKind::segment ? std::array<Real, 2>{p0[0], p0[1]} : at(0);
+  const auto e = kind == PieceKind::segment ? std::array<Real, 2>{p1[0], p1[1]} : at(1);
   b.a[0] = a[0]; b.a[1] = a[1]; b.b[0] = e[0]; b.b[1] = e[1];
-  if (kind == PieceKind::segment) {
-    b.a[0] = p0[0]; b.a[1] = p0[1]; b.b[0] = p1[0]; b.b[1] = p1[1];
-  }
   b.c[0] = c[0]; b.c[1] = c[1];
   b.r = r;
   b.sweep = sweep >= 2 * pi ? 2 * pi : sweep;
@@ -106,7 +105,7 @@ ShapeSet::ShapeSet(std::vector<ShapeDefinition> shapes, const std::string& where
     check_primitive(s);
   }
   std::vector<int> state(shapes_.size(), 0);  // 0 unvisited, 1 on the path, 2 done
-  for (int n = 0; n < int(shapes_.size()); ++n) check_operands(n, state, 0);
+  for (int n = 0; n < int(shapes_.size()); ++n) check_operands(n, state);
 }
 
 void ShapeSet::check_primitive(const ShapeDefinition& s) const {
@@ -156,7 +155,7 @@ void ShapeSet::check_primitive(const ShapeDefinition& s) const {
   }
 }
 
-void ShapeSet::check_operands(int node, std::vector<int>& state, int depth) const {
+void ShapeSet::check_operands(int node, std::vector<int>& state) const {
   if (state[node] == 2) return;
   const ShapeDefinition& s = shapes_[node];
   if (state[node] == 1) throw InputError(where_ + "/" + s.name + ": the shape is made of itself (a cycle in `of`)");
@@ -164,7 +163,7 @@ void ShapeSet::check_operands(int node, std::vector<int>& state, int depth) cons
   for (const auto& o : s.operands) {
     auto it = index_.find(o);
     if (it == index_.end()) throw InputError(where_ + "/" + s.name + ": `of` names \"" + o + "\", which is not a shape here");
-    check_operands(it->second, state, depth + 1);
+    check_operands(it->second, state);
   }
   state[node] = 2;
 }

@@ -61,7 +61,7 @@ class ShapeSet {
 
  private:
   void check_primitive(const ShapeDefinition& s) const;
-  void check_operands(int node, std::vector<int>& state, int depth) const;
+  void check_operands(int node, std::vector<int>& state) const;
   void emit(int node, ShapeProgram& prog) const;
   void collect(int node, const Real centre[2], Real reach, std::vector<Curve>& out) const;
 
