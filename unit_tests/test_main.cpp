@@ -3,8 +3,16 @@
 #include <mpi.h>
 
 #include <Kokkos_Core.hpp>
+#include <cstdlib>
 
 int main(int argc, char** argv) {
+  // The OpenMP placement every run should have (README), for the executables the tests start
+  // and for Kokkos's check. ctest cannot give it: gtest_discover_tests flattens the
+  // ENVIRONMENT list it is handed, so only its first entry (OMP_NUM_THREADS) reached the tests,
+  // and a plain `ctest` outside scripts/test.sh failed the one-line-message checks on
+  // Kokkos's OMP_PROC_BIND advice. An explicit setting in the environment wins (no overwrite).
+  setenv("OMP_PROC_BIND", "spread", 0);
+  setenv("OMP_PLACES", "threads", 0);
   MPI_Init(&argc, &argv);
   ::testing::InitGoogleTest(&argc, argv);
   int rank = 0;
