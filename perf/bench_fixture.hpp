@@ -2,6 +2,8 @@
 // initialised and ghosts filled. By default the ideal-gas Riemann configuration 3 of
 // inputs/perf/; any material and initial condition can be given.
 #pragma once
+#include <benchmark/benchmark.h>
+
 #include <memory>
 
 #include "ic/set_initial_state.hpp"
@@ -34,10 +36,11 @@ inline pbxshock::InitialCondition riemann_config3() {
   return ic;
 }
 
-// `limiter`: the positivity limiter (on by default, as in a deck).
+// `limiter`: the positivity limiter (on by default, as in a deck); `characteristic`:
+// Numerics/reconstruction = characteristic (off by default, as in a deck).
 inline Problem make_problem(int n, int patch, const pbxshock::MaterialModel& material = Problem::ideal_gas(),
                             const pbxshock::InitialCondition& ic = riemann_config3(), double length = 1.0,
-                            bool limiter = true) {
+                            bool limiter = true, bool characteristic = false) {
   using namespace pbxshock;
   Problem pr;
   pr.material = material;
@@ -51,6 +54,7 @@ inline Problem make_problem(int n, int patch, const pbxshock::MaterialModel& mat
   SchemeParams scheme;
   scheme.eno3_bias = 2.0;
   scheme.positivity_limiter = limiter;
+  scheme.characteristic = characteristic;
   pr.solver = std::make_unique<HydroSolver>(*pr.mesh, pr.material, scheme, 0.5);
   RealView2 x0("x0", pr.mesh->num_local(), 3);
   auto h = Kokkos::create_mirror_view(x0);
@@ -61,6 +65,19 @@ inline Problem make_problem(int n, int patch, const pbxshock::MaterialModel& mat
   pr.solver->fill_ghosts(pr.solver->conserved());
   Kokkos::fence();
   return pr;
+}
+
+// Times whole steps at the problem's stable dt: one warm-up step (first touch of every pack),
+// then fenced steps. Counter cell_steps_per_s = cells x steps / wall time.
+inline void time_steps(benchmark::State& state, Problem& pr) {
+  const double dt = pr.solver->stable_dt();
+  pr.solver->step(dt);
+  Kokkos::fence();
+  for (auto _ : state) {
+    pr.solver->step(dt);
+    Kokkos::fence();
+  }
+  state.counters["cell_steps_per_s"] = benchmark::Counter(double(pr.cells()) * state.iterations(), benchmark::Counter::kIsRate);
 }
 
 }  // namespace bench

@@ -135,17 +135,17 @@ static void BM_TarverRkf45(benchmark::State& state) {
 BENCHMARK(BM_TarverRkf45)->Arg(298)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 static void BM_HmxStep(benchmark::State& state) {
-  // The whole step: chemistry dt/2, RK3 with stress, chemistry dt/2. Arg 0: elastic-plastic +
-  // Tarver; arg 1: also the melt switch and conduction. Second arg: positivity limiter on (1)
-  // or off (0).
+  // The whole step: chemistry dt/2, RK3 with stress sources and radial return, chemistry dt/2.
+  // Arg 0: elastic-plastic + Tarver; arg 1: also the melt switch and conduction. Second arg:
+  // positivity limiter on (1) or off (0).
   auto pr = bench::make_problem(512, 32, hmx(true, state.range(0) == 1), solid_quadrants(1900), 1e-3, state.range(1) == 1);
-  const double dt = pr.solver->stable_dt();
-  pr.solver->step(dt);  // warm-up
-  Kokkos::fence();
-  for (auto _ : state) {
-    pr.solver->step(dt);
-    Kokkos::fence();
-  }
-  state.counters["cell_steps_per_s"] = benchmark::Counter(double(pr.cells()) * state.iterations(), benchmark::Counter::kIsRate);
+  bench::time_steps(state, pr);
 }
 BENCHMARK(BM_HmxStep)->Args({0, 1})->Args({1, 1})->Args({0, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// BM_HmxStep/0/1 with Numerics/reconstruction = characteristic.
+static void BM_HmxStepCharacteristic(benchmark::State& state) {
+  auto pr = bench::make_problem(512, 32, hmx(true, false), solid_quadrants(1900), 1e-3, true, true);
+  bench::time_steps(state, pr);
+}
+BENCHMARK(BM_HmxStepCharacteristic)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -9,16 +9,17 @@ static void BM_Rk3Step(benchmark::State& state) {
   // Args: cells per side, patch size, positivity limiter on (1) or off (0).
   auto pr = bench::make_problem(int(state.range(0)), int(state.range(1)), bench::Problem::ideal_gas(),
                                 bench::riemann_config3(), 1.0, state.range(2) == 1);
-  const double dt = pr.solver->stable_dt();
-  pr.solver->step(dt);  // warm-up: first touch of every pack
-  Kokkos::fence();
-  for (auto _ : state) {
-    pr.solver->step(dt);
-    Kokkos::fence();
-  }
-  state.counters["cell_steps_per_s"] = benchmark::Counter(double(pr.cells()) * state.iterations(), benchmark::Counter::kIsRate);
+  bench::time_steps(state, pr);
 }
 BENCHMARK(BM_Rk3Step)->Args({512, 32, 1})->Args({512, 16, 1})->Args({512, 64, 1})->Args({512, 32, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same step with Numerics/reconstruction = characteristic (512 x 512, 32 x 32 patches,
+// limiter on), to compare with BM_Rk3Step/512/32/1.
+static void BM_Rk3StepCharacteristic(benchmark::State& state) {
+  auto pr = bench::make_problem(512, 32, bench::Problem::ideal_gas(), bench::riemann_config3(), 1.0, true, true);
+  bench::time_steps(state, pr);
+}
+BENCHMARK(BM_Rk3StepCharacteristic)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 static void BM_StableDt(benchmark::State& state) {
   auto pr = bench::make_problem(512, 32);

@@ -44,7 +44,21 @@ ShockState rankine_hugoniot(const EosParams& eos, double rho0, double p0, double
 struct HugoniotCase {
   const char* deck;
   double up;
+  const char* reconstruction = "component";  // Numerics/reconstruction
+  // Bound on the plateau's relative pressure wiggle (0: not checked). Component-wise ENO3
+  // leaves 3.0e-3 behind the HMX shock at 2500 m/s; characteristic-wise 4.3e-4.
+  double max_pressure_wiggle = 0;
 };
+
+// The largest relative deviation of a field from its mean over [a, b]: the post-shock
+// oscillation that the two reconstructions are compared on (docs/verification.md).
+double plateau_wiggle(pbxshock::Simulation& sim, const std::string& name, double a, double b, double mean) {
+  const auto s = testing_helpers::samples(sim, name);
+  double worst = 0;
+  for (size_t n = 0; n < s.x.size(); ++n)
+    if (s.x[n] >= a && s.x[n] <= b) worst = std::max(worst, std::fabs(s.value[n] / mean - 1));
+  return worst;
+}
 
 class Hugoniot : public ::testing::TestWithParam<HugoniotCase> {};
 
@@ -60,6 +74,7 @@ TEST_P(Hugoniot, ShockMatchesRankineHugoniot) {
   const double length = deck.sublist("Mesh").get<double>("x_max");
   const double t = 0.75 * length / rh.us;  // the front ends at 3/4 of the domain
   deck.sublist("Boundary").set("piston_speed", c.up);
+  deck.sublist("Numerics").set("reconstruction", std::string(c.reconstruction));
   std::ostringstream log;
   double front[2];
   std::unique_ptr<Simulation> sim;
@@ -67,7 +82,7 @@ TEST_P(Hugoniot, ShockMatchesRankineHugoniot) {
     const double tn = n == 0 ? 0.5 * t : t;
     deck.sublist("Time").set("end_time", tn);
     deck.sublist("Output").set("directory", testing_helpers::test_output_path(std::string("hugoniot_") + c.deck + "_" +
-                                                                             std::to_string(int(c.up)) + "_" + std::to_string(n)));
+                                                                             std::to_string(int(c.up)) + "_" + c.reconstruction + "_" + std::to_string(n)));
     sim = testing_helpers::run_deck_list(deck, log);
     front[n] = testing_helpers::front_position(*sim, "density", 0.5 * (rho0 + rh.rho), true);
   }
@@ -77,8 +92,11 @@ TEST_P(Hugoniot, ShockMatchesRankineHugoniot) {
   const double a = std::max(1.15 * c.up * t, 0.3 * front[1]), b = 0.9 * front[1];
   const double p1 = testing_helpers::mean_over(*sim, "pressure", a, b);
   const double rho1 = testing_helpers::mean_over(*sim, "density", a, b);
-  std::cout << c.deck << " Up " << c.up << ": Us " << us << " (RH " << rh.us << "), p " << p1 << " (RH " << rh.p
-            << "), rho " << rho1 << " (RH " << rh.rho << ")" << std::endl;
+  std::cout << c.deck << " " << c.reconstruction << " Up " << c.up << ": Us " << us << " (RH " << rh.us << "), p " << p1 << " (RH " << rh.p
+            << "), rho " << rho1 << " (RH " << rh.rho << "); plateau wiggle rho "
+            << plateau_wiggle(*sim, "density", a, b, rho1) << ", p " << plateau_wiggle(*sim, "pressure", a, b, p1) << std::endl;
+  // Each rank checks the cells it holds, so on several ranks the bound holds on all of them.
+  if (c.max_pressure_wiggle > 0) EXPECT_LT(plateau_wiggle(*sim, "pressure", a, b, p1), c.max_pressure_wiggle);
   EXPECT_NEAR(us / rh.us, 1.0, 5e-3);
   EXPECT_NEAR(p1 / rh.p, 1.0, 5e-3);
   EXPECT_NEAR(rho1 / rh.rho, 1.0, 5e-3);
@@ -94,8 +112,10 @@ INSTANTIATE_TEST_SUITE_P(Materials, Hugoniot,
                          ::testing::Values(HugoniotCase{"hugoniot_hmx.xml", 500}, HugoniotCase{"hugoniot_hmx.xml", 1500},
                                            HugoniotCase{"hugoniot_hmx.xml", 2500}, HugoniotCase{"hugoniot_estane.xml", 500},
                                            HugoniotCase{"hugoniot_estane.xml", 1500},
-                                           HugoniotCase{"hugoniot_estane.xml", 2500}),
+                                           HugoniotCase{"hugoniot_estane.xml", 2500},
+                                           HugoniotCase{"hugoniot_hmx.xml", 2500, "characteristic", 1e-3}),
                          [](const auto& info) {
                            return std::string(info.param.deck[9] == 'h' ? "Hmx" : "Estane") + "Up" +
-                                  std::to_string(int(info.param.up));
+                                  std::to_string(int(info.param.up)) +
+                                  (std::string(info.param.reconstruction) == "characteristic" ? "Characteristic" : "");
                          });

@@ -17,8 +17,10 @@ struct TubeCase {
   exact::State left, right;
 };
 
-testing_helpers::DeckBuilder tube_deck(const TubeCase& c, int cells, const std::string& dir) {
+testing_helpers::DeckBuilder tube_deck(const TubeCase& c, int cells, const std::string& dir,
+                                       const std::string& reconstruction) {
   return testing_helpers::small_deck(dir)
+      .set("Numerics/reconstruction", reconstruction)
       .set("Time/end_time", c.end_time)
       .set("Mesh/dimensions", 1)
       .set("Mesh/cells_x", cells)
@@ -37,9 +39,10 @@ testing_helpers::DeckBuilder tube_deck(const TubeCase& c, int cells, const std::
 }
 
 // L1 norm of the density error, normalised by the domain length.
-double density_l1(const TubeCase& c, int cells) {
+double density_l1(const TubeCase& c, int cells, const std::string& reconstruction = "component") {
   std::ostringstream log;
-  auto sim = testing_helpers::run_deck(tube_deck(c, cells, "tube_" + c.eos + "_" + std::to_string(cells)), log);
+  const std::string dir = "tube_" + c.eos + "_" + reconstruction + "_" + std::to_string(cells);
+  auto sim = testing_helpers::run_deck(tube_deck(c, cells, dir, reconstruction), log);
   const exact::RiemannSolution exact(c.left, c.right, c.gamma, c.p_inf);
   const auto s = testing_helpers::samples(*sim, 0);
   double l1 = 0;
@@ -78,4 +81,19 @@ TEST(ShockTube, StiffenedWaterAgainstExact) {
   std::cout << "water L1(rho): 200 cells " << e200 << ", 400 cells " << e400 << " kg/m3" << std::endl;
   EXPECT_LT(e400, 0.005 * 1000.0);
   EXPECT_LT(e400, e200);
+}
+
+TEST(ShockTube, CharacteristicReconstructionOnTheTubes) {
+  // Numerics/reconstruction = characteristic (recon/characteristic.hpp) against the default
+  // at the same 400 cells. Measured: Sod 2.056e-3 against 2.043e-3, water 1.678 against 1.712
+  // kg/m3. Its gain is the oscillation behind shocks (test_hugoniot.cpp, docs/verification.md),
+  // not the L1 error of the tubes, which the smeared contact dominates: the Sod goal
+  // (<= 1.5e-3) is not reached. Asserted: no worse than 1 % on Sod, better on water, where the
+  // stiff EOS makes the acoustic and entropy fields most unlike the conserved variables.
+  const double sod_c = density_l1(sod, 400), sod_k = density_l1(sod, 400, "characteristic");
+  const double water_c = density_l1(water, 400), water_k = density_l1(water, 400, "characteristic");
+  std::cout << "L1(rho) at 400 cells, component / characteristic: Sod " << sod_c << " / " << sod_k << ", water "
+            << water_c << " / " << water_k << " kg/m3" << std::endl;
+  EXPECT_LT(sod_k, 1.01 * sod_c);
+  EXPECT_LT(water_k, water_c);
 }

@@ -4,17 +4,23 @@
 // serves both of its cells from registers. The lane loops are innermost so the compiler
 // vectorises them (in the y and z sweeps the lanes are neighbouring i, contiguous in memory).
 // Measured against the scalar pencil and a three-kernel version in perf/RESULTS.md.
-#include "flux/split_flux_divergence.hpp"
-
+//
+// CHARACTERISTIC reconstructs the five hydrodynamic variables in the characteristic fields of
+// the face's averaged state (recon/characteristic.hpp); the rest stay component-wise. The two
+// variants are instantiated in two translation units (split_flux_divergence.cpp,
+// characteristic_flux_divergence.cpp) so a 2-core build compiles them side by side.
+#pragma once
 #include "core/prefetch.hpp"
 #include "core/variables.hpp"
+#include "flux/llf_eno3_face.hpp"
 #include "flux/material_flux.hpp"
 #include "flux/positivity_limiter.hpp"
-#include "recon/eno3.hpp"
+#include "flux/split_flux_divergence.hpp"
+#include "recon/characteristic.hpp"
 
 namespace pbxshock {
 
-namespace {
+namespace flux_pencil {
 
 constexpr int exact_variable_count_limit = 15;
 
@@ -23,7 +29,7 @@ constexpr int lane_dir(int dir) { return dir == 0 ? 1 : 0; }
 
 // The box of line starts: interior in the transverse directions (one start per LANES lines
 // along the lane direction), one entry along DIR.
-IndexBox pencil_starts(int np, const PatchShape& s, int dir, int lanes) {
+inline IndexBox pencil_starts(int np, const PatchShape& s, int dir, int lanes) {
   IndexBox b = interior_box(np, s);
   if (dir == 0) b.i1 = b.i0 + 1;
   if (dir == 1) b.j1 = b.j0 + 1;
@@ -39,7 +45,7 @@ IndexBox pencil_starts(int np, const PatchShape& s, int dir, int lanes) {
 // variable count (5 fluid, 9 solid, 13 reacting solid in 2D), so the variable loops unroll:
 // 1.4x faster than a runtime count on the 13-variable HMX step (perf/RESULTS.md). Larger
 // windows hold a runtime count nvar <= NVMAX.
-template <int DIR, int LANES, int NVMAX, EosFamily F>
+template <int DIR, int LANES, int NVMAX, EosFamily F, bool CHARACTERISTIC>
 void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& shape, const Pack5& u,
             const RealView2& dx, const Pack5& du, bool accumulate) {
   constexpr int nvmax = NVMAX;
@@ -155,22 +161,82 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
         for (int s = 0; s < width; ++s) alpha[l] = speed[slot[s]][l] > alpha[l] ? speed[slot[s]][l] : alpha[l];
       }
       Real face[nvmax][LANES];
-      for (int v = 0; v < nv; ++v)
+      constexpr int first_componentwise = CHARACTERISTIC ? hydro_fields : 0;
+      for (int v = first_componentwise; v < nv; ++v)
         for (int l = 0; l < LANES; ++l) {
-          // Differences of the split fluxes f +- alpha q between cells s-1 and s (s = 1..5).
-          Real d_plus[width], d_minus[width];
+          Real dqs[width], dfs[width];
           for (int s = 1; s < width; ++s) {
-            const Real t = alpha[l] * dq[slot[s]][v][l];
-            d_plus[s] = df[slot[s]][v][l] + t;
-            d_minus[s] = df[slot[s]][v][l] - t;
+            dqs[s] = dq[slot[s]][v][l];
+            dfs[s] = df[slot[s]][v][l];
           }
-          // f+ from cells n-3..n+1 (centred on n-1); f- from n+2..n-2 (centred on n, mirrored,
-          // so its differences change sign). The split fluxes' factor 1/2 is applied once.
-          const Real plus_centre = f[slot[2]][v][l] + alpha[l] * q[slot[2]][v][l];
-          const Real minus_centre = f[slot[3]][v][l] - alpha[l] * q[slot[3]][v][l];
-          face[v][l] = 0.5 * (eno3_face_from_differences(plus_centre, d_plus[2], d_plus[3], d_plus[1], d_plus[4], bias) +
-                              eno3_face_from_differences(minus_centre, -d_minus[4], -d_minus[3], -d_minus[5], -d_minus[2], bias));
+          face[v][l] = llf_eno3_face(q[slot[2]][v][l], f[slot[2]][v][l], q[slot[3]][v][l], f[slot[3]][v][l], dqs, dfs,
+                                     alpha[l], bias);
         }
+      if constexpr (CHARACTERISTIC) {
+        // Every loop below has the lanes innermost, so it vectorises like the component-wise
+        // path (a per-lane loop over the projections ran 4.5x slower than component-wise).
+        // Eigenvectors at the mean of cells n-1 and n (the face's two centre cells).
+        Real L[hydro_fields][hydro_fields][LANES], R[hydro_fields][hydro_fields][LANES];
+        for (int l = 0; l < LANES; ++l) {
+          Real mean[hydro_fields];
+          for (int v = 0; v < hydro_fields; ++v) mean[v] = 0.5 * (q[slot[2]][v][l] + q[slot[3]][v][l]);
+          const Primitive w = fluid_primitive<F>(mat, mean);
+          const Real gruneisen = eos_form<F>(mat.eos, w.rho).curve.b / w.rho;
+          HydroEigenvectors ev;
+          hydro_eigenvectors<DIR>(w.u, (mean[cons::energy] + w.p) / w.rho, w.c2, gruneisen, ev);
+          for (int a = 0; a < hydro_fields; ++a)
+            for (int b = 0; b < hydro_fields; ++b) {
+              L[a][b][l] = ev.L[a][b];
+              R[a][b][l] = ev.R[a][b];
+            }
+        }
+        // One alpha for every field, the component-wise scheme's. Each field's own, max |lambda_k|
+        // over the stencil (Shu, NASA/CR-97-206253 §4.2), was tried: it sharpened the 1D tubes
+        // (Sod L1 -6 %, water -30 %) but left stronger stripes behind the slow shocks of the 2D
+        // Riemann configuration 3 (TV +24 % against component-wise, where one alpha gives
+        // -33 %; docs/verification.md).
+        Real field_face[hydro_fields][LANES];
+        for (int k = 0; k < hydro_fields; ++k) {
+          // Project the window's differences (not differences of projected values: the
+          // energy's size would cost digits) and the two centre cells.
+          Real dqs[width][LANES], dfs[width][LANES], centre[4][LANES];
+          for (int s = 1; s < width; ++s)
+            for (int l = 0; l < LANES; ++l) {
+              Real a = 0, b = 0;
+              for (int v = 0; v < hydro_fields; ++v) {
+                a += L[k][v][l] * dq[slot[s]][v][l];
+                b += L[k][v][l] * df[slot[s]][v][l];
+              }
+              dqs[s][l] = a;
+              dfs[s][l] = b;
+            }
+          for (int l = 0; l < LANES; ++l) {
+            Real q2 = 0, f2 = 0, q3 = 0, f3 = 0;
+            for (int v = 0; v < hydro_fields; ++v) {
+              q2 += L[k][v][l] * q[slot[2]][v][l];
+              f2 += L[k][v][l] * f[slot[2]][v][l];
+              q3 += L[k][v][l] * q[slot[3]][v][l];
+              f3 += L[k][v][l] * f[slot[3]][v][l];
+            }
+            centre[0][l] = q2; centre[1][l] = f2; centre[2][l] = q3; centre[3][l] = f3;
+          }
+          for (int l = 0; l < LANES; ++l) {
+            Real dql[width], dfl[width];
+            for (int s = 1; s < width; ++s) {
+              dql[s] = dqs[s][l];
+              dfl[s] = dfs[s][l];
+            }
+            field_face[k][l] =
+                llf_eno3_face(centre[0][l], centre[1][l], centre[2][l], centre[3][l], dql, dfl, alpha[l], bias);
+          }
+        }
+        for (int v = 0; v < hydro_fields; ++v)
+          for (int l = 0; l < LANES; ++l) {
+            Real sum = 0;
+            for (int k = 0; k < hydro_fields; ++k) sum += R[v][k][l] * field_face[k][l];
+            face[v][l] = sum;
+          }
+      }
       if (limiter_dt > 0) {
         // Positivity (positivity_limiter.hpp): test the half states of cells n-1 and n with the
         // high-order flux, lane-wise so the EOS vectorises; limit only the lanes that fail.
@@ -234,38 +300,38 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
   });
 }
 
-template <int DIR, int NV, EosFamily F>
+template <int DIR, int NV, EosFamily F, bool C>
 void launch_lanes(bool wide, const FluxModel& fm, Real b, Real lim, const PatchShape& shape, const Pack5& u,
                   const RealView2& dx, const Pack5& du, bool accumulate) {
-  if (wide) launch<DIR, 4, NV, F>(fm, b, lim, shape, u, dx, du, accumulate);
-  else launch<DIR, 1, NV, F>(fm, b, lim, shape, u, dx, du, accumulate);
+  if (wide) launch<DIR, 4, NV, F, C>(fm, b, lim, shape, u, dx, du, accumulate);
+  else launch<DIR, 1, NV, F, C>(fm, b, lim, shape, u, dx, du, accumulate);
 }
 
 // The EOS fixed at compile time for the layouts in use (so the cell loads vectorise): a fluid
 // of any kind (5 variables), and Birch-Murnaghan or Us-Up solids in 2D (9, 13). A gas given
 // strength takes the run-time switch.
-template <int DIR, int NV>
+template <int DIR, int NV, bool C>
 void launch_family(EosFamily family, bool wide, const FluxModel& fm, Real b, Real lim, const PatchShape& shape,
                    const Pack5& u, const RealView2& dx, const Pack5& du, bool accumulate) {
   switch (family) {
     case EosFamily::gas:
-      if constexpr (NV == cons::count) return launch_lanes<DIR, NV, EosFamily::gas>(wide, fm, b, lim, shape, u, dx, du, accumulate);
+      if constexpr (NV == cons::count) return launch_lanes<DIR, NV, EosFamily::gas, C>(wide, fm, b, lim, shape, u, dx, du, accumulate);
       break;
     case EosFamily::birch_murnaghan:
-      return launch_lanes<DIR, NV, EosFamily::birch_murnaghan>(wide, fm, b, lim, shape, u, dx, du, accumulate);
+      return launch_lanes<DIR, NV, EosFamily::birch_murnaghan, C>(wide, fm, b, lim, shape, u, dx, du, accumulate);
     case EosFamily::us_up:
-      return launch_lanes<DIR, NV, EosFamily::us_up>(wide, fm, b, lim, shape, u, dx, du, accumulate);
+      return launch_lanes<DIR, NV, EosFamily::us_up, C>(wide, fm, b, lim, shape, u, dx, du, accumulate);
     case EosFamily::any:
       break;
   }
-  launch_lanes<DIR, NV, EosFamily::any>(wide, fm, b, lim, shape, u, dx, du, accumulate);
+  launch_lanes<DIR, NV, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate);
 }
 
-}  // namespace
-
-template <int DIR>
-void add_flux_divergence(const MaterialModel& mat, const SchemeParams& scheme, const PatchShape& shape, const Pack5& u,
-                         const RealView2& dx, const Pack5& du, bool accumulate, Real stage_dt) {
+// The launcher of one variant: picks the lane width, the exact variable count and the EOS
+// family.
+template <int DIR, bool C>
+void flux_divergence_variant(const MaterialModel& mat, const SchemeParams& scheme, const PatchShape& shape,
+                             const Pack5& u, const RealView2& dx, const Pack5& du, bool accumulate, Real stage_dt) {
   // Lanes must tile the patch's extent along the lane direction; a GPU build uses one lane
   // per thread (its parallelism comes from the threads, and registers are scarce).
   const int extent = shape.n[lane_dir(DIR)];
@@ -283,24 +349,18 @@ void add_flux_divergence(const MaterialModel& mat, const SchemeParams& scheme, c
   // Exact counts of the layouts in use: fluid 5; one branch 9 (2D) / 11 (3D); with species
   // 13 / 15.
   switch (mat.vars.nvar) {
-    case 5: return launch_family<DIR, 5>(family, wide, fm, b, lim, shape, u, dx, du, accumulate);
-    case 9: return launch_family<DIR, 9>(family, wide, fm, b, lim, shape, u, dx, du, accumulate);
-    case 13: return launch_family<DIR, 13>(family, wide, fm, b, lim, shape, u, dx, du, accumulate);
-    case 11: return launch_lanes<DIR, 11, EosFamily::any>(wide, fm, b, lim, shape, u, dx, du, accumulate);
-    case 15: return launch_lanes<DIR, 15, EosFamily::any>(wide, fm, b, lim, shape, u, dx, du, accumulate);
+    case 5: return launch_family<DIR, 5, C>(family, wide, fm, b, lim, shape, u, dx, du, accumulate);
+    case 9: return launch_family<DIR, 9, C>(family, wide, fm, b, lim, shape, u, dx, du, accumulate);
+    case 13: return launch_family<DIR, 13, C>(family, wide, fm, b, lim, shape, u, dx, du, accumulate);
+    case 11: return launch_lanes<DIR, 11, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate);
+    case 15: return launch_lanes<DIR, 15, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate);
     default: break;
   }
-  if (mat.vars.nvar <= 32) return launch_lanes<DIR, 32, EosFamily::any>(wide, fm, b, lim, shape, u, dx, du, accumulate);
+  if (mat.vars.nvar <= 32) return launch_lanes<DIR, 32, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate);
   // Many Maxwell branches: one lane keeps the window small.
   PBX_DEVICE_ASSERT(mat.vars.nvar <= max_flux_variables, "too many variables for the flux kernel");
-  launch<DIR, 1, max_flux_variables, EosFamily::any>(fm, b, lim, shape, u, dx, du, accumulate);
+  launch<DIR, 1, max_flux_variables, EosFamily::any, C>(fm, b, lim, shape, u, dx, du, accumulate);
 }
 
-template void add_flux_divergence<0>(const MaterialModel&, const SchemeParams&, const PatchShape&, const Pack5&,
-                                     const RealView2&, const Pack5&, bool, Real);
-template void add_flux_divergence<1>(const MaterialModel&, const SchemeParams&, const PatchShape&, const Pack5&,
-                                     const RealView2&, const Pack5&, bool, Real);
-template void add_flux_divergence<2>(const MaterialModel&, const SchemeParams&, const PatchShape&, const Pack5&,
-                                     const RealView2&, const Pack5&, bool, Real);
-
+}  // namespace flux_pencil
 }  // namespace pbxshock

@@ -1,6 +1,6 @@
 // Launcher for the conservative finite-difference flux divergence in one direction:
 // ENO3 reconstruction of local Lax-Friedrichs split fluxes (Shu & Osher, JCP 83 (1989)),
-// applied component-wise.
+// component-wise or, for the hydrodynamic variables, characteristic-wise.
 #pragma once
 #include "core/patch_shape.hpp"
 #include "material/material.hpp"
@@ -13,6 +13,9 @@ struct SchemeParams {
   // Blend face fluxes toward first-order LLF where a cell would leave the EOS's admissible set
   // (flux/positivity_limiter.hpp).
   bool positivity_limiter = true;
+  // Reconstruct rho, rho u, E in the characteristic fields of each face's mean state
+  // (recon/characteristic.hpp); stresses and species stay component-wise.
+  bool characteristic = false;
 };
 
 // du = -(F_{i+1/2} - F_{i-1/2}) / dx_DIR over the interior, added to du when `accumulate`,
@@ -22,5 +25,12 @@ struct SchemeParams {
 template <int DIR>
 void add_flux_divergence(const MaterialModel& mat, const SchemeParams& scheme, const PatchShape& shape, const Pack5& u,
                          const RealView2& dx, const Pack5& du, bool accumulate, Real stage_dt = 0);
+
+// The characteristic-wise variant on its own (add_flux_divergence calls it when
+// scheme.characteristic is set); compiled in characteristic_flux_divergence.cpp.
+template <int DIR>
+void add_characteristic_flux_divergence(const MaterialModel& mat, const SchemeParams& scheme, const PatchShape& shape,
+                                        const Pack5& u, const RealView2& dx, const Pack5& du, bool accumulate,
+                                        Real stage_dt);
 
 }  // namespace pbxshock

@@ -15,6 +15,10 @@ ListSpec numerics_parameters() {
          "Positivity-preserving flux limiter (Hu, Adams & Shu 2013): blends a face flux toward first-order LLF only "
          "where a cell would otherwise leave the EOS's admissible set (density or c^2 not positive); smooth and "
          "mildly shocked flows are unchanged bit for bit (docs/numerics.md).");
+  s.choice("reconstruction", "component", {"component", "characteristic"},
+           "Variables ENO3 reconstructs: 'component' works on the conserved variables one by one; 'characteristic' "
+           "projects rho, rho u, E on the eigenvectors of each face's mean state (general EOS) and leaves stresses "
+           "and species component-wise. Measured comparison in docs/verification.md.");
   return s;
 }
 
@@ -22,6 +26,7 @@ SchemeParams read_numerics(const Teuchos::ParameterList& p) {
   SchemeParams s;
   s.eno3_bias = p.get<double>("eno3_bias");
   s.positivity_limiter = p.get<bool>("positivity_limiter");
+  s.characteristic = p.get<std::string>("reconstruction") == "characteristic";
   return s;
 }
 
