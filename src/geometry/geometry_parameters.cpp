@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "input/user_names.hpp"
 
 namespace pbxshock {
 
@@ -90,9 +91,7 @@ ShapeSet read_geometry(const Teuchos::ParameterList& geometry) {
     const std::string name = geometry.name(it);
     const auto& q = geometry.sublist(name);
     const std::string at = "Geometry/" + name + "/";
-    for (char c : name)
-      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-')
-        throw InputError("Geometry/" + name + ": a shape name may hold only letters, digits, '_' and '-'");
+    check_user_name(name, "Geometry/" + name, "shape");
     ShapeDefinition s;
     s.name = name;
     const std::string type = q.get<std::string>("type");

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "input/user_names.hpp"
 
 namespace pbxshock {
 
@@ -54,9 +55,7 @@ OutputConfig read_output(const Teuchos::ParameterList& p, const Teuchos::Paramet
     const auto& q = probes.sublist(name);
     ProbeSpec s;
     s.name = name;
-    for (char c : name)
-      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-')
-        throw InputError("Probes/" + name + ": a probe name may hold only letters, digits, '_' and '-'");
+    check_user_name(name, "Probes/" + name, "probe");
     for (int d = 0; d < 3; ++d) {
       s.start[d] = q.get<double>(std::string("start_") + axes[d]);
       s.end[d] = q.get<double>(std::string("end_") + axes[d]);

@@ -119,10 +119,11 @@ ListSpec initial_condition_parameters() {
   return s;
 }
 
-InitialCondition read_initial_condition(const Teuchos::ParameterList& p, const MaterialModel& eos, int dim) {
+InitialCondition read_initial_condition(const Teuchos::ParameterList& p, const MaterialModel& eos, int dim,
+                                        const std::string& path) {
   InitialCondition ic;
   const auto type = p.get<std::string>("type");
-  const std::string base = "Initial Condition/";
+  const std::string base = path + "/";
   ic.gamma = eos.eos.gamma;
   if (type == "uniform") {
     ic.kind = InitialKind::uniform;

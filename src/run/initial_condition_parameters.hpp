@@ -11,6 +11,8 @@ namespace pbxshock {
 
 ListSpec initial_condition_parameters();
 // The material checks that the states are inside its EOS's domain; dim which directions exist.
-InitialCondition read_initial_condition(const Teuchos::ParameterList& p, const MaterialModel& material, int dim);
+// `path` names the list in error messages ("Initial Condition", or a material's own).
+InitialCondition read_initial_condition(const Teuchos::ParameterList& p, const MaterialModel& material, int dim,
+                                        const std::string& path = "Initial Condition");
 
 }  // namespace pbxshock

@@ -102,6 +102,12 @@ std::string preflight_checks(const RunConfig& c) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &nranks);
 
+  // 0. What this version cannot run yet, although the deck is valid (`--check` accepts it):
+  // several materials need the ghost-fluid solver (issue 9), which is not written yet.
+  if (!c.materials.empty())
+    throw InputError("Materials: " + std::to_string(c.materials.size()) +
+                     " materials read and checked, but this version runs one Material filling the domain; the "
+                     "multi-material (ghost-fluid) solver is not implemented yet (docs/decks.md)");
   // 1. Index ranges: every rank decides alike from the deck, so each throws on its own.
   if (const std::string p = mesh_index_problem(c.mesh); !p.empty()) throw InputError(p);
 

@@ -13,6 +13,7 @@
 #include "mesh/boundary_parameters.hpp"
 #include "mesh/mesh_parameters.hpp"
 #include "run/initial_condition_parameters.hpp"
+#include "run/materials_parameters.hpp"
 #include "run/time_parameters.hpp"
 #include "solver/material_parameters.hpp"
 #include "solver/numerics_parameters.hpp"
@@ -28,6 +29,11 @@ struct RunConfig {
   std::string material_summary;  // what the reader derived (lumped branches), for the log
   InitialCondition initial;
   OutputConfig output;
+  // A deck with `Materials` (several materials and void): then `material` and `initial` are
+  // unused, and `geometry` holds the shapes the materials fill. Empty for a `Material` deck.
+  std::vector<MaterialSetup> materials;
+  InterfaceTable interfaces;
+  ShapeSet geometry{{}, "Geometry"};
 };
 
 ListSpec deck_schema();

@@ -15,7 +15,7 @@ namespace pbxshock {
 ListSpec material_parameters() {
   ListSpec s;
   s.name = "Material";
-  s.doc = "The material that fills the domain (one material in this version): a choice of EOS, thermal model, "
+  s.doc = "The material that fills the domain (a deck with several uses Materials instead): a choice of EOS, thermal model, "
           "strength model and chemistry, each with its constants in the sublist of that name.";
   s.choice("eos", "ideal_gas", {"ideal_gas", "stiffened_gas", "hmx_birch_murnaghan", "us_up"},
            "Equation of state. ideal/stiffened gas: p = (gamma-1) rho e - gamma p_inf; hmx_birch_murnaghan: "
@@ -93,9 +93,10 @@ ListSpec material_parameters() {
   return s;
 }
 
-MaterialModel read_material(const Teuchos::ParameterList& p, int dim, double end_time, std::string* log_summary) {
+MaterialModel read_material(const Teuchos::ParameterList& p, int dim, double end_time, std::string* log_summary,
+                            const std::string& path) {
   MaterialModel m;
-  const std::string base = "Material/";
+  const std::string base = path + "/";
   EosParams& e = m.eos;
   const auto eos = p.get<std::string>("eos");
   e.gamma = p.get<double>("gamma");

@@ -12,6 +12,8 @@ namespace pbxshock {
 
 ListSpec material_parameters();
 // dim fixes the stress layout; end_time the Maxwell lumping; summary receives a log line.
-MaterialModel read_material(const Teuchos::ParameterList& p, int dim, double end_time, std::string* summary);
+// `path` names the list in error messages: "Material", or "Materials/<name>" for one of several.
+MaterialModel read_material(const Teuchos::ParameterList& p, int dim, double end_time, std::string* summary,
+                            const std::string& path = "Material");
 
 }  // namespace pbxshock
