@@ -11,6 +11,28 @@
 
 namespace pbxshock {
 
+// The first root of residual(eta) going up from weak compression, in (0, 1): bracketed by
+// growing eta by 1.25 from 1e-9 (about 90 evaluations to the top), closing in on 1 by halves
+// once a step of 1.25 would pass it (a strong ideal-gas shock sits just below the limit
+// compression 2/(gamma+1)), then bisected. residual(eta) must be negative at weak
+// compression. Returns false when no sign change lies below 1 - 1e-9.
+template <class Residual>
+KOKKOS_INLINE_FUNCTION bool first_compression_root(const Residual& residual, Real& eta) {
+  Real lo = 0, hi = 1e-9;
+  while (!(residual(hi) > 0)) {
+    lo = hi;
+    hi = hi * 1.25 < 1 ? hi * 1.25 : 0.5 * (hi + 1);
+    if (hi > 1 - 1e-9) return false;
+  }
+  for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
+    const Real mid = 0.5 * (lo + hi);
+    if (residual(mid) > 0) hi = mid;
+    else lo = mid;
+  }
+  eta = 0.5 * (lo + hi);
+  return true;
+}
+
 struct HugoniotState {
   Real rho = 0, e = 0, p = 0, us = 0;
   bool found = false;  // false: no root in (0, 1 - 1e-6) (the EOS cannot hold this shock)
@@ -28,20 +50,11 @@ KOKKOS_INLINE_FUNCTION HugoniotState hugoniot_state(const EosParams& eos, Real r
   };
   if (!(up > 0)) return s;
   // The first sign change going up from weak compression is the physical root: some EOS have
-  // a limit compression (Us-Up: eta < 1/s), beyond which the residual means nothing. Grow the
-  // bracket by 1.25 from 1e-9 (about 90 evaluations to the top).
-  Real lo = 0, hi = 1e-9;
-  while (!(residual(hi, s) > 0)) {
-    lo = hi;
-    hi *= 1.25;
-    if (hi > 1 - 1e-6) return s;
-  }
-  for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
-    const Real mid = 0.5 * (lo + hi);
-    if (residual(mid, s) > 0) hi = mid;
-    else lo = mid;
-  }
-  residual(0.5 * (lo + hi), s);
+  // a limit compression (Us-Up: eta < 1/s), beyond which the residual means nothing.
+  HugoniotState scratch;
+  Real eta;
+  if (!first_compression_root([&](Real x) { return residual(x, scratch); }, eta)) return s;
+  residual(eta, s);
   s.found = true;
   return s;
 }
