@@ -22,6 +22,17 @@ inline pbxshock::MaterialModel hmx_elastic_plastic() {
   return m;
 }
 
+// A linear Us-Up Mie-Grueneisen EOS (SPEC §2.2): Estane is us_up_eos(1190, 1750, 2.2, 1.0).
+inline pbxshock::EosParams us_up_eos(double rho0, double c0, double s, double gamma0) {
+  pbxshock::EosParams m;
+  m.kind = pbxshock::EosKind::us_up;
+  m.rho0 = rho0;
+  m.c0 = c0;
+  m.s = s;
+  m.gamma0 = gamma0;
+  return m;
+}
+
 // One 8 x 8 patch over 8 um x 8 um (2D, outflow), laid out for the material's variables.
 // One patch of 1 um cells: 8 x 8 in 2D, 4 x 4 x 4 in 3D.
 inline std::unique_ptr<pbxshock::Mesh> single_patch_mesh(const pbxshock::MaterialModel& m, int dim = 2) {

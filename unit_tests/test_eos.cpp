@@ -4,12 +4,12 @@
 // Mie-Grueneisen EOS.
 #include <gtest/gtest.h>
 
-#include "eos/hugoniot.hpp"
-
 #include <cmath>
 #include <vector>
 
 #include "eos/eos.hpp"
+#include "eos/hugoniot.hpp"
+#include "material_fixtures.hpp"
 
 using namespace pbxshock;
 
@@ -38,15 +38,7 @@ EosParams hmx() {  // SPEC §2.1 (the EosParams defaults are these values; set e
   m.e0 = 0;
   return m;
 }
-EosParams us_up(double rho0, double c0, double s, double gamma0) {
-  EosParams m;
-  m.kind = EosKind::us_up;
-  m.rho0 = rho0;
-  m.c0 = c0;
-  m.s = s;
-  m.gamma0 = gamma0;
-  return m;
-}
+EosParams us_up(double rho0, double c0, double s, double gamma0) { return testing_helpers::us_up_eos(rho0, c0, s, gamma0); }
 EosParams estane() { return us_up(1190, 1750, 2.2, 1.0); }
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "gfm/exact_interface_riemann.hpp"
+#include "material_fixtures.hpp"
 
 using namespace pbxshock;
 
@@ -23,15 +24,7 @@ EosParams gas(double gamma, double p_inf = 0) {
   return e;
 }
 
-EosParams us_up(double rho0, double c0, double s, double gamma0) {
-  EosParams e;
-  e.kind = EosKind::us_up;
-  e.rho0 = rho0;
-  e.c0 = c0;
-  e.s = s;
-  e.gamma0 = gamma0;
-  return e;
-}
+using testing_helpers::us_up_eos;
 
 RiemannSide side(const EosParams& eos, double rho, double p, double u) {
   return {rho, eos_internal_energy(eos, rho, p), u};
@@ -105,7 +98,7 @@ TEST(ExactInterfaceRiemann, WaterAgainstAirMatchesTheStiffenedGasSolution) {
 TEST(ExactInterfaceRiemann, ImpactOfTwoUsUpSolidsMatchesTheirHugoniots) {
   // Estane (SPEC §2.2) at 1000 m/s strikes SPEC's default test metal at rest: two shocks whose
   // pressures match, rho0a (c0a + sa da) da = rho0b (c0b + sb db) db with da + db = 1000 m/s.
-  const EosParams estane = us_up(1190, 1750, 2.2, 1.0), metal = us_up(2790, 5330, 1.34, 2.0);
+  const EosParams estane = us_up_eos(1190, 1750, 2.2, 1.0), metal = us_up_eos(2790, 5330, 1.34, 2.0);
   const double impact = 1000;
   auto pa = [](double d) { return 1190 * (1750 + 2.2 * d) * d; };
   auto pb = [](double d) { return 2790 * (5330 + 1.34 * d) * d; };
