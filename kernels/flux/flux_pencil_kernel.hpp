@@ -180,10 +180,18 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
         for (int l = 0; l < LANES; ++l) {
           Real mean[hydro_fields];
           for (int v = 0; v < hydro_fields; ++v) mean[v] = 0.5 * (q[slot[2]][v][l] + q[slot[3]][v][l]);
-          const Primitive w = fluid_primitive<F>(mat, mean);
-          const Real gruneisen = eos_form<F>(mat.eos, w.rho).curve.b / w.rho;
+          // The primitive state with the EOS form evaluated once: it gives p, c^2 and Gamma = b/rho
+          // (fluid_primitive would evaluate it a second time for Gamma).
+          const Real rho = mean[cons::density], inv_rho = 1.0 / rho;
+          const Real vel[3] = {mean[cons::mom_x] * inv_rho, mean[cons::mom_y] * inv_rho, mean[cons::mom_z] * inv_rho};
+          // The same arithmetic as fluid_primitive.
+          const Real kinetic = 0.5 * rho * (vel[0] * vel[0] + vel[1] * vel[1] + vel[2] * vel[2]);
+          const Real e = (mean[cons::energy] - kinetic) * inv_rho;
+          const EosForm form = eos_form<F>(mat.eos, rho);
+          const Real pressure = form.curve.a + form.curve.b * e;
           HydroEigenvectors ev;
-          hydro_eigenvectors<DIR>(w.u, (mean[cons::energy] + w.p) / w.rho, w.c2, gruneisen, ev);
+          hydro_eigenvectors<DIR>(vel, (mean[cons::energy] + pressure) / rho, eos_sound_speed_sq(form, rho, e, pressure),
+                                  form.curve.b / rho, ev);
           for (int a = 0; a < hydro_fields; ++a)
             for (int b = 0; b < hydro_fields; ++b) {
               L[a][b][l] = ev.L[a][b];

@@ -110,12 +110,13 @@ KOKKOS_INLINE_FUNCTION RiemannStar exact_interface_riemann(const EosParams& eos_
   using exact_riemann_detail::wave_function;
   RiemannStar out;
   const Real pa = eos_pressure(eos_a, a.rho, a.e), pb = eos_pressure(eos_b, b.rho, b.e);
-  Real rho_a = a.rho, rho_b = b.rho;
+  // The wave functions and star densities of the last pressure tried.
+  Real rho_a = a.rho, rho_b = b.rho, fa = 0, fb = 0;
   bool ok_a = true, ok_b = true;
   // The total velocity mismatch at p, and whether both waves exist there.
   auto mismatch = [&](Real p, bool& ok) {
-    const Real fa = wave_function(eos_a, a.rho, a.e, pa, p, rho_a, ok_a);
-    const Real fb = wave_function(eos_b, b.rho, b.e, pb, p, rho_b, ok_b);
+    fa = wave_function(eos_a, a.rho, a.e, pa, p, rho_a, ok_a);
+    fb = wave_function(eos_b, b.rho, b.e, pb, p, rho_b, ok_b);
     ok = ok_a && ok_b;
     return fa + fb + b.u - a.u;
   };
@@ -185,8 +186,7 @@ KOKKOS_INLINE_FUNCTION RiemannStar exact_interface_riemann(const EosParams& eos_
       side = 1;
     }
   }
-  const Real fa = wave_function(eos_a, a.rho, a.e, pa, p, rho_a, ok_a);
-  const Real fb = wave_function(eos_b, b.rho, b.e, pb, p, rho_b, ok_b);
+  // The loop's last call was at p (converged or not), so fa, fb, rho_a, rho_b belong to it.
   out.p = p;
   out.u = 0.5 * (a.u + b.u) + 0.5 * (fb - fa);
   out.rho_a = rho_a;

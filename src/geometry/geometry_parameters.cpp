@@ -75,7 +75,7 @@ ListSpec geometry_parameters() {
       .real("opening_angle", 90, "degree", "v_notch: the full opening angle of the notch.", 0, 180, true, true)
       .real("rounding_radius", 0, "m", "v_notch: radius of the circular arc that rounds the apex, tangent to both "
                                        "edges (0: sharp).", 0)
-      .text("of", "", "union, intersection, difference: the names of at least two other shapes, separated by ','; "
+      .text("of", "", "union, intersection, difference: the names of at least two other shapes, separated by ',' or spaces; "
                       "a difference is the first less all the others.");
   ListSpec g;
   g.name = "Geometry";
@@ -113,8 +113,7 @@ ShapeSet read_geometry(const Teuchos::ParameterList& geometry) {
     s.opening_angle = q.get<double>("opening_angle") * pi / 180;
     s.rounding_radius = q.get<double>("rounding_radius");
     if (s.kind >= ShapeOpKind::union_of)
-      for (const std::string& o : split(q.get<std::string>("of"), ','))
-        if (!o.empty()) s.operands.push_back(o);
+      s.operands = name_list(q.get<std::string>("of"));
     shapes.push_back(s);
   }
   return ShapeSet(std::move(shapes), "Geometry");

@@ -4,7 +4,6 @@
 #include "run/materials_parameters.hpp"
 
 #include <algorithm>
-#include <sstream>
 
 #include "core/error.hpp"
 #include "input/user_names.hpp"
@@ -18,16 +17,6 @@ namespace {
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
-// "a, b" or "a b" into its names.
-std::vector<std::string> name_list(const std::string& text) {
-  std::string t = text;
-  std::replace(t.begin(), t.end(), ',', ' ');
-  std::istringstream in(t);
-  std::vector<std::string> out;
-  for (std::string w; in >> w;) out.push_back(w);
   return out;
 }
 
@@ -62,7 +51,7 @@ ListSpec interfaces_parameters() {
   auto item = std::make_shared<ListSpec>();
   item->name = "<interface name>";
   item->doc = "One pair of materials, named by the user. Pairs not listed are bonded with no cohesion.";
-  item->text("materials", "", "The two material names, \"a, b\". Required.")
+  item->text("materials", "", "The two material names, \"a, b\" (or \"a b\"). Required.")
       .choice("bond", "bonded", {"bonded", "unbonded"},
               "bonded: the materials stick until the interfacial normal tension exceeds cohesive_strength, then the "
               "point debonds for good; unbonded: never bonded (free surfaces in contact when they touch).")
