@@ -20,7 +20,11 @@ for flavour in openmp serial sanitize; do
   # Under ASan the tests run several times slower (docs/building.md): a longer default limit.
   timeout=600
   [ "$flavour" = sanitize ] && timeout=900
-  (cd "build/$flavour" && ctest --output-on-failure --timeout "$timeout") || status=1
+  # OpenMP tests use both cores (2 threads); Serial and sanitize tests are single-threaded,
+  # so two run at once. Tests of 2 ranks are marked PROCESSORS 2 and run alone.
+  jobs=2
+  [ "$flavour" = openmp ] && jobs=1
+  (cd "build/$flavour" && ctest --output-on-failure --timeout "$timeout" -j "$jobs") || status=1
   phase_done "$flavour tests"
 done
 echo "=== deck fuzzer: seed corpus and 60 s of fuzzing ==="

@@ -38,7 +38,8 @@ function(pbx_add_cross_checks tag deck checkpoint)
   add_test(NAME cross.${tag}run_reference COMMAND pbxshock ${dir}reference.xml)
   set_tests_properties(cross.${tag}run_reference PROPERTIES FIXTURES_SETUP cross_${tag}reference ENVIRONMENT "${PBX_TEST_ENV}")
   add_test(NAME cross.${tag}run_mpi2 COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock> ${dir}mpi2.xml)
-  set_tests_properties(cross.${tag}run_mpi2 PROPERTIES FIXTURES_SETUP cross_${tag}mpi2 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
+  set_tests_properties(cross.${tag}run_mpi2 PROPERTIES FIXTURES_SETUP cross_${tag}mpi2 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false"
+                       PROCESSORS 2)
   add_test(NAME cross.${tag}mpi2_equals_one_rank COMMAND pbx_compare_patch_files
            ${dir}reference/${checkpoint} ${dir}mpi2/${checkpoint} 0)
   set_tests_properties(cross.${tag}mpi2_equals_one_rank PROPERTIES FIXTURES_REQUIRED "cross_${tag}reference;cross_${tag}mpi2")
@@ -58,14 +59,14 @@ pbx_add_cross_checks(hmx_ decks/compare_hmx_2d.xml.in checkpoint_000040.h5)
 string(REPLACE ";" " " PBX_MPI_FLAGS_TEXT "${PBX_MPI_FLAGS}")
 add_test(NAME mpi2.bad_deck_exits_2 COMMAND bash -c
   "out=$(${PBX_MPIEXEC} ${PBX_MPI_FLAGS_TEXT} $<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_SOURCE_DIR}/decks/bad_cfl.xml 2>&1); code=$?; echo \"$out\"; [ $code -eq 2 ] && [ $(echo \"$out\" | grep -c 'Time/cfl: 2 is out of range') -eq 1 ]")
-set_tests_properties(mpi2.bad_deck_exits_2 PROPERTIES TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1")
+set_tests_properties(mpi2.bad_deck_exits_2 PROPERTIES TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1" PROCESSORS 2)
 add_test(NAME mpi2.too_few_patches_exits_2 COMMAND bash -c
   "out=$(${PBX_MPIEXEC} ${PBX_MPI_FLAGS_TEXT} $<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_SOURCE_DIR}/decks/one_patch.xml 2>&1); code=$?; echo \"$out\"; [ $code -eq 2 ] && [ $(echo \"$out\" | grep -c 'Mesh: 1 patches for 2 ranks') -eq 1 ]")
-set_tests_properties(mpi2.too_few_patches_exits_2 PROPERTIES TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1")
+set_tests_properties(mpi2.too_few_patches_exits_2 PROPERTIES TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1" PROCESSORS 2)
 # The physics tests again on 2 ranks: patches split across ranks, halos over MPI.
 add_test(NAME mpi2.physics_tests COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock_tests>
          --gtest_filter=Conservation.*:Restart.*:IsentropicVortex.*:ShockTube.*:Boundaries.*:EulerFlux.Uniform*:Outputs.*:Materials/Hugoniot.*Up1500:ElasticPlastic.PistonMatchesExactPack:Tarver.*Solver:Conduction.*)
-set_tests_properties(mpi2.physics_tests PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
+set_tests_properties(mpi2.physics_tests PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false" PROCESSORS 2)
 # ParaView opens the XDMF sidecars (only where Debian's python3-paraview is installed; it is
 # not a build dependency).
 execute_process(COMMAND /usr/bin/python3 -c "import paraview.simple" RESULT_VARIABLE PBX_NO_PARAVIEW OUTPUT_QUIET ERROR_QUIET)
@@ -87,7 +88,7 @@ add_test(NAME run.bad_state_exits_3 COMMAND bash -c
 set_tests_properties(run.bad_state_exits_3 PROPERTIES TIMEOUT 60 ENVIRONMENT "${PBX_TEST_ENV}")
 add_test(NAME mpi2.bad_state_exits_3 COMMAND bash -c
   "out=$(${PBX_MPIEXEC} ${PBX_MPI_FLAGS_TEXT} $<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_BINARY_DIR}/vacuum_2.xml 2>&1); code=$?; echo \"$out\" | tail -3; [ $code -eq 3 ] && [ $(echo \"$out\" | grep -c 'run failed: non-physical state in patch .* (found on rank') -eq 1 ] && [ -f ${CMAKE_CURRENT_BINARY_DIR}/vacuum_2/fields_000001.h5 ]")
-set_tests_properties(mpi2.bad_state_exits_3 PROPERTIES TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1")
+set_tests_properties(mpi2.bad_state_exits_3 PROPERTIES TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1" PROCESSORS 2)
 # The same vacuum-forming deck with the positivity limiter switched back on (a command-line
 # override): it finishes, with positive density and pressure everywhere.
 add_test(NAME run.vacuum_finishes_with_the_limiter COMMAND bash -c
@@ -111,8 +112,10 @@ foreach(script IN LISTS PBX_ROBUST_SCRIPTS)
            ${CMAKE_CURRENT_BINARY_DIR}/test_output/robust_${script} ${PBX_MPIEXEC})
   set_tests_properties(robust.${script} PROPERTIES TIMEOUT 300 ENVIRONMENT "${PBX_TEST_ENV}" SKIP_RETURN_CODE 77)
 endforeach()
+# These run 2 ranks (or kill and restart runs on a timer): under `ctest -j2` they run alone.
+set_tests_properties(robust.mpi2_failures robust.kill_restart PROPERTIES PROCESSORS 2)
 # The estimate against the allocations of a rank holding half the patches, and the rest of
 # test_preflight/test_io_failure, on 2 ranks.
 add_test(NAME mpi2.preflight_tests COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock_tests>
          --gtest_filter=MemoryEstimate.*:Preflight.*:IoFailure.*:DefaultedDeck.*)
-set_tests_properties(mpi2.preflight_tests PROPERTIES TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
+set_tests_properties(mpi2.preflight_tests PROPERTIES TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false" PROCESSORS 2)
