@@ -12,22 +12,57 @@
 namespace pbxshock {
 
 // The first root of residual(eta) going up from weak compression, in (0, 1): bracketed by
-// growing eta by 1.25 from 1e-9 (about 90 evaluations to the top), closing in on 1 by halves
-// once a step of 1.25 would pass it (a strong ideal-gas shock sits just below the limit
-// compression 2/(gamma+1)), then bisected. residual(eta) must be negative at weak
-// compression. Returns false when no sign change lies below 1 - 1e-9.
+// growing eta by 1.25 (closing in on 1 by halves once a step of 1.25 would pass it: a strong
+// ideal-gas shock sits just below the limit compression 2/(gamma+1)), then refined by the
+// Illinois variant of regula falsi to a bracket of 1e-15 of eta. residual(eta) must be
+// negative at weak compression. The growth starts from 1e-9 (about 90 evaluations to the
+// top), or from guess / 8 when a guess is given and the residual is still negative there (the
+// interface Riemann problem gives the acoustic compression, and its many calls then cost
+// about 10 bracket evaluations each instead of 60 or more). Returns false when no sign change
+// lies below 1 - 1e-9.
 template <class Residual>
-KOKKOS_INLINE_FUNCTION bool first_compression_root(const Residual& residual, Real& eta) {
+KOKKOS_INLINE_FUNCTION bool first_compression_root(const Residual& residual, Real& eta, Real guess = 0) {
   Real lo = 0, hi = 1e-9;
-  while (!(residual(hi) > 0)) {
+  Real f_lo = -1, f_hi = 0;
+  if (guess / 8 > hi && guess < 1) {
+    const Real start = guess / 8, f_start = residual(start);
+    if (f_start < 0) {
+      hi = start;
+      f_lo = f_start;
+    }
+  }
+  while (!((f_hi = residual(hi)) > 0)) {
     lo = hi;
+    f_lo = f_hi;
     hi = hi * 1.25 < 1 ? hi * 1.25 : 0.5 * (hi + 1);
     if (hi > 1 - 1e-9) return false;
   }
+  if (lo == 0) {
+    // The first try was already past the root: bisect from 0 (no residual value there).
+    for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
+      const Real mid = 0.5 * (lo + hi);
+      if (residual(mid) > 0) hi = mid;
+      else lo = mid;
+    }
+    eta = 0.5 * (lo + hi);
+    return true;
+  }
+  int side = 0;
   for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
-    const Real mid = 0.5 * (lo + hi);
-    if (residual(mid) > 0) hi = mid;
-    else lo = mid;
+    Real mid = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+    if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
+    const Real f = residual(mid);
+    if (f > 0) {
+      hi = mid;
+      f_hi = f;
+      if (side == 1) f_lo *= 0.5;
+      side = 1;
+    } else {
+      lo = mid;
+      f_lo = f;
+      if (side == -1) f_hi *= 0.5;
+      side = -1;
+    }
   }
   eta = 0.5 * (lo + hi);
   return true;

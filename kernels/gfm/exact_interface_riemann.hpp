@@ -38,7 +38,7 @@ struct RiemannStar {
 
 namespace exact_riemann_detail {
 
-constexpr int rarefaction_steps = 128;
+constexpr int rarefaction_steps = 128;  // for a drop of rho c^2 or more; fewer below
 
 // Side K's wave at star pressure p: the velocity jump f and the density behind the wave.
 // `admissible` turns false where the isentrope leaves the EOS's domain before reaching p.
@@ -57,8 +57,10 @@ KOKKOS_INLINE_FUNCTION Real wave_function(const EosParams& eos, Real rho, Real e
       rho_star = rho;
       return 0;
     }
+    // The acoustic compression (p - p_K) / (rho c^2) starts the bracket near the root.
+    const Real c2 = eos_sound_speed_sq(eos, rho, e);
     Real eta;
-    if (!first_compression_root(residual, eta)) {
+    if (!first_compression_root(residual, eta, c2 > 0 ? (p - pk) / (rho * c2) : 0)) {
       admissible = false;
       rho_star = rho;
       return 0;
@@ -87,8 +89,19 @@ KOKKOS_INLINE_FUNCTION Real wave_function(const EosParams& eos, Real rho, Real e
     de = dp_dt * pp / (rr * rr * c2);
     df = dp_dt / (rr * math::sqrt(c2));
   };
-  const Real h = 1.0 / rarefaction_steps;
-  for (int s = 0; s < rarefaction_steps && admissible; ++s) {
+  // A weak rarefaction (drop below rho c^2) varies its integrand less, so RK4's error at a
+  // given step count falls like its strength^4: 128 (strength / rho c^2)^(1/4) steps, at
+  // least 8, keep the strong cases' accuracy at a fraction of the cost (the ghost-fluid method
+  // calls this for every ghost cell, mostly with weak waves).
+  const Real c2k = eos_sound_speed_sq(eos, rho, e);
+  const Real strength = c2k > 0 ? drop / (rho * c2k) : 1;
+  int steps = rarefaction_steps;
+  if (strength < 1) {
+    const int scaled = int(rarefaction_steps * math::sqrt(math::sqrt(strength))) + 1;
+    steps = scaled < 8 ? 8 : scaled;
+  }
+  const Real h = 1.0 / steps;
+  for (int s = 0; s < steps && admissible; ++s) {
     const Real t = s * h;
     Real r1, e1, f1, r2, e2, f2, r3, e3, f3, r4, e4, f4;
     rates(t, r, en, r1, e1, f1);

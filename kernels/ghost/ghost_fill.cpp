@@ -6,13 +6,13 @@
 
 namespace pbxshock {
 
-void fill_ghosts(const GhostMap& map, const Pack5& u) {
+void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& layout) {
   const IntView2 e = map.entries;
   const RealView1 side_velocity = map.side_velocity, side_inflow = map.side_inflow;
   const int nv = int(u.extent(1));
   const long ncell = long(u.extent(2)) * u.extent(3) * u.extent(4);
   const RealView1 recv = map.recv_buffer;
-  const VarLayout vars = map.vars;
+  const VarLayout vars = layout;
   // A pack of scalar fields (levelsets: fewer components than a material state) is copied
   // even at walls and pistons: the momentum flips and the piston velocity are a state's.
   const bool state_ops = nv >= cons::count;

@@ -45,7 +45,8 @@ struct GhostMap {
 };
 
 // Fills every ghost cell of `u` (patch, var, k, j, i) from the map (after any receive).
-void fill_ghosts(const GhostMap& map, const Pack5& u);
+// vars: the pack's layout, whose shear stresses a wall flips.
+void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& vars);
 
 // Copies the cells other ranks need into `send_buffer`: send_entries is (n, 2) with the local
 // source patch and flat cell; nvar consecutive values per entry.

@@ -6,11 +6,30 @@
 namespace pbxshock {
 
 namespace {
-// NV sizes the per-cell copy of the state: a fluid's 5 variables stay in registers.
-template <int NV, EosFamily F>
-Real max_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const RealView2& dx) {
+// A cell's rate as it counts for the time step: 0 outside the material's cells, and for a
+// ghost-band cell outside the EOS's domain; bad_state_rate for a real cell outside it.
+template <bool MASKED>
+KOKKOS_FORCEINLINE_FUNCTION Real counted_rate(Real cell, bool ok, const Pack5& phi, int c, Real depth, int p, int k,
+                                              int j, int i) {
+  if constexpr (MASKED) {
+    const Real level = phi(p, c, k, j, i);
+    if (!(level >= -depth)) return 0;
+    if (!ok) return level >= 0 ? bad_state_rate : 0;
+  }
+  return ok ? cell : bad_state_rate;
+}
+
+// NV sizes the per-cell copy of the state: a fluid's 5 variables stay in registers. MASKED:
+// only one material's cells count (MaterialCells); false compiles the single-material kernel
+// without the levelset load.
+template <int NV, EosFamily F, bool MASKED>
+Real max_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const RealView2& dx,
+              const MaterialCells& cells) {
   const int dim = shape.dim, nvar = NV == cons::count ? cons::count : m.vars.nvar;
   const FluxModel fm = flux_model(m);
+  const Pack5 phi = cells.phi;
+  const int comp = cells.component;
+  const Real depth = cells.ghost_depth;
   Real rate = 0;
   if (!(m.conduction || has_viscous_stress(m))) {
     // Two lambdas on purpose: this one captures only the small FluxModel and vectorises. A
@@ -25,7 +44,7 @@ Real max_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, c
           const Real c = math::sqrt(w.c2);
           for (int d = 0; d < dim; ++d) cell += (math::fabs(w.u[d]) + c) / dx(p, d);
           const bool ok = admissible(w, q[cons::energy]) && cell < bad_state_rate;
-          r = math::fmax(r, ok ? cell : bad_state_rate);
+          r = math::fmax(r, counted_rate<MASKED>(cell, ok, phi, comp, depth, p, k, j, i));
         },
         Kokkos::Max<Real>(rate));
     return rate;
@@ -55,18 +74,20 @@ Real max_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, c
           cell += nu * inv_dx2;
         }
         const bool ok = admissible(w, q[cons::energy]) && cell < bad_state_rate;
-        r = math::fmax(r, ok ? cell : bad_state_rate);
+        r = math::fmax(r, counted_rate<MASKED>(cell, ok, phi, comp, depth, p, k, j, i));
       },
       Kokkos::Max<Real>(rate));
   return rate;
 }
 }  // namespace
 
-Real max_signal_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const RealView2& dx) {
+Real max_signal_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const RealView2& dx,
+                     const MaterialCells& cells) {
+  if (cells.component >= 0) return max_rate<max_flux_variables, EosFamily::any, true>(m, shape, u, dx, cells);
   if (m.vars.nvar == cons::count)
-    return is_gas(m.eos.kind) ? max_rate<cons::count, EosFamily::gas>(m, shape, u, dx)
-                              : max_rate<cons::count, EosFamily::any>(m, shape, u, dx);
-  return max_rate<max_flux_variables, EosFamily::any>(m, shape, u, dx);
+    return is_gas(m.eos.kind) ? max_rate<cons::count, EosFamily::gas, false>(m, shape, u, dx, cells)
+                              : max_rate<cons::count, EosFamily::any, false>(m, shape, u, dx, cells);
+  return max_rate<max_flux_variables, EosFamily::any, false>(m, shape, u, dx, cells);
 }
 
 }  // namespace pbxshock

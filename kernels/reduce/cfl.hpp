@@ -14,7 +14,18 @@ namespace pbxshock {
 
 constexpr Real bad_state_rate = 1e300;
 
-// Largest signal rate (1/s) over this rank's interior cells.
-Real max_signal_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const RealView2& dx);
+// The cells of one material among several (the ghost-fluid method): its real cells (levelset
+// phi(p, component, ...) >= 0) and its ghost band (phi >= -ghost_depth) count for the time
+// step; a ghost-band cell outside the EOS's domain is skipped, not reported (it is rebuilt
+// before the next stage), and cells deeper outside do not count. component < 0: every cell.
+struct MaterialCells {
+  Pack5 phi;
+  int component = -1;
+  Real ghost_depth = 0;
+};
+
+// Largest signal rate (1/s) over this rank's interior cells (of one material's cells).
+Real max_signal_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const RealView2& dx,
+                     const MaterialCells& cells = MaterialCells());
 
 }  // namespace pbxshock

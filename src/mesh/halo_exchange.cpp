@@ -9,7 +9,9 @@
 
 namespace pbxshock {
 
-void exchange_halos(HaloPlan& plan, const Pack5& u) {
+void exchange_halos(HaloPlan& plan, const Pack5& u) { exchange_halos(plan, u, plan.map.vars); }
+
+void exchange_halos(HaloPlan& plan, const Pack5& u, const VarLayout& vars) {
   // The plan's buffers hold vars.nvar values per cell: a pack with more would overrun them.
   if (int(u.extent(1)) > plan.map.vars.nvar)
     throw std::logic_error("exchange_halos: a pack of " + std::to_string(u.extent(1)) +
@@ -37,7 +39,7 @@ void exchange_halos(HaloPlan& plan, const Pack5& u) {
     MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
     Kokkos::deep_copy(plan.map.recv_buffer, recv_host);
   }
-  fill_ghosts(plan.map, u);
+  fill_ghosts(plan.map, u, vars);
 }
 
 }  // namespace pbxshock

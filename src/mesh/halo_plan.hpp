@@ -10,5 +10,8 @@ HaloPlan build_halo_plan(const Quadtree& tree, const PatchShape& shape, const Bo
 // Fills all ghost cells of `u`: packs and exchanges off-rank cells over MPI, then runs the
 // one ghost-fill kernel for on-rank copies, received cells and physical boundaries.
 void exchange_halos(HaloPlan& plan, const Pack5& u);
+// The same for a pack in its own layout `vars` (one material among several): its stress
+// components are the ones a wall flips. The plan's buffers must hold vars.nvar values per cell.
+void exchange_halos(HaloPlan& plan, const Pack5& u, const VarLayout& vars);
 
 }  // namespace pbxshock

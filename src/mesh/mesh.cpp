@@ -13,7 +13,7 @@ PatchShape make_shape(const MeshSpec& m) {
   s.dim = m.dim;
   for (int d = 0; d < 3; ++d) {
     s.n[d] = d < m.dim ? m.patch_cells[d] : 1;
-    s.ng[d] = d < m.dim ? eno3_ghosts : 0;
+    s.ng[d] = d < m.dim ? (m.ghost_layers > 0 ? m.ghost_layers : eno3_ghosts) : 0;
   }
   return s;
 }

@@ -17,6 +17,9 @@ struct MeshSpec {
   std::array<long, 3> cells{64, 64, 1};      // base-level cells per direction
   std::array<int, 3> patch_cells{16, 16, 1};
   std::array<double, 3> lo{0, 0, 0}, hi{1, 1, 1};  // m
+  // Ghost layers per patch side; 0 gives ENO3's 3. The ghost-fluid method needs more: its
+  // probes read up to 6 cells from the ghost cell they fill (gfm/ghost_fluid_extension.hpp).
+  int ghost_layers = 0;
 };
 
 // Messages to and from one other rank.

@@ -67,14 +67,14 @@ HydroSolver::HydroSolver(Mesh& mesh, const MaterialModel& material, const Scheme
 }
 
 void HydroSolver::fill_ghosts(const Pack5& u) {
-  exchange_halos(mesh_.halo(), u);
+  exchange_halos(mesh_.halo(), u, material_.vars);
   if (mesh_.boundaries().any(BoundaryKind::free_surface)) apply_free_surface_ghosts(mesh_.halo().map, flux_model(material_), u);
 }
 
-double HydroSolver::stable_dt() {
-  double local = max_signal_rate(material_, mesh_.shape(), conserved(), mesh_.dx()), rate = 0;
+double HydroSolver::stable_dt(const MaterialCells& cells) {
+  double local = max_signal_rate(material_, mesh_.shape(), conserved(), mesh_.dx(), cells), rate = 0;
   MPI_Allreduce(&local, &rate, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-  if (rate >= bad_state_rate) report_bad_state();
+  if (rate >= bad_state_rate) report_bad_state(cells);
   rate = std::max(rate, inflow_rate_);
   if (!(rate > 0)) throw RunError("stable_dt: the state has no signal speed (zero sound speed everywhere)");
   double dt = cfl_ / rate;
@@ -87,7 +87,6 @@ double HydroSolver::stable_dt() {
 
 void HydroSolver::compute_rate(const Pack5& u, double dt) {
   const auto& s = mesh_.shape();
-  fill_ghosts(u);
   // Every TVD-RK3 stage is a forward-Euler step of size dt (Shu-Osher form): the positivity
   // limiter bounds the fluxes for that step.
   add_flux_divergence<0>(material_, scheme_, s, u, mesh_.dx(), du_, false, dt);
@@ -102,13 +101,19 @@ void HydroSolver::step(double dt) {
   const Pack5 u = conserved();
   chemistry_substeps_ = 0;
   react(0.5 * dt);
-  for (int stage = 0; stage < 3; ++stage) {
-    compute_rate(u, dt);
-    if (stage == 0) rk3_first_stage(dt, u, du_, u0_);  // also saves the step's initial state in u0_
-    else rk3_combine(rk3_stage_weights[stage], dt, u0_, du_, u);
-    apply_stress_constraints(material_, mesh_.shape(), u);
+  for (int s = 0; s < 3; ++s) {
+    fill_ghosts(u);
+    stage(s, dt);
   }
   react(0.5 * dt);
+}
+
+void HydroSolver::stage(int s, double dt) {
+  const Pack5 u = conserved();
+  compute_rate(u, dt);
+  if (s == 0) rk3_first_stage(dt, u, du_, u0_);  // also saves the step's initial state in u0_
+  else rk3_combine(rk3_stage_weights[s], dt, u0_, du_, u);
+  apply_stress_constraints(material_, mesh_.shape(), u);
 }
 
 void HydroSolver::react(double dt) {
@@ -162,16 +167,19 @@ void HydroSolver::report_chemistry_failure(const ChemistryStepReport& r, double 
   throw CollectiveRunError(text.empty() ? "chemistry did not converge" : text);
 }
 
-void HydroSolver::report_bad_state() {
+void HydroSolver::report_bad_state(const MaterialCells& cells) {
   // Find this rank's first bad cell on the host and say where it is; every rank reports its own.
   const Pack5 u = conserved();
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
+  const bool masked = cells.component >= 0;
+  auto phi = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), masked ? cells.phi : Pack5());
   const auto& s = mesh_.shape();
   std::ostringstream msg;
   for (int p = 0; p < mesh_.num_local() && msg.str().empty(); ++p)
     for (int k = s.begin(2); k < s.end(2) && msg.str().empty(); ++k)
       for (int j = s.begin(1); j < s.end(1) && msg.str().empty(); ++j)
         for (int i = s.begin(0); i < s.end(0); ++i) {
+          if (masked && !(phi(p, cells.component, k, j, i) >= 0)) continue;  // not this material's cell
           Real q[max_flux_variables];
           for (int v = 0; v < material_.vars.nvar; ++v) q[v] = h(p, v, k, j, i);
           const Primitive w = primitive_from_conserved(flux_model(material_), q);  // the kernels' own formula

@@ -6,6 +6,7 @@
 #include "flux/split_flux_divergence.hpp"
 #include "material/material.hpp"
 #include "mesh/mesh.hpp"
+#include "reduce/cfl.hpp"
 #include "solver/state_packs.hpp"
 
 namespace pbxshock {
@@ -18,10 +19,17 @@ class HydroSolver {
 
   // Largest stable dt over all ranks (collective). Throws RunError naming the first bad cell
   // when the state has left the EOS's domain (negative density, imaginary sound speed, NaN).
-  double stable_dt();
+  // With `cells`, only that material's cells among several count (reduce/cfl.hpp), and only
+  // its real cells are reported as non-physical.
+  double stable_dt(const MaterialCells& cells = MaterialCells());
   // One step of size dt: chemistry dt/2, TVD-RK3 transport dt, chemistry dt/2 (Strang).
   // Throws CollectiveRunError naming a cell whose chemistry did not converge.
   void step(double dt);
+  // The parts of a step, for a solver that couples several materials between them (the
+  // ghost-fluid method fills every material's ghosts before any material's stage):
+  // stage s of TVD-RK3 (0, 1, 2) from ghosts already filled, and chemistry over dt.
+  void stage(int s, double dt);
+  void react(double dt);
 
   Pack5 conserved() const { return state_.material[0]; }
   const StatePacks& state() const { return state_; }
@@ -33,8 +41,7 @@ class HydroSolver {
 
  private:
   void compute_rate(const Pack5& u, double dt);
-  void react(double dt);
-  [[noreturn]] void report_bad_state();
+  [[noreturn]] void report_bad_state(const MaterialCells& cells);
   // "patch G cell (i,j,k) at x=(x, y) m" for a local pack index, for error messages.
   std::string cell_location(int p, int k, int j, int i) const;
   [[noreturn]] void report_chemistry_failure(const ChemistryStepReport& r, double dt);

@@ -39,7 +39,10 @@ void LevelsetTransport::fill(int component, const DeviceShape& shape) {
   fill_ghosts();
 }
 
+// The stage combinations below stream over every component: the rates of the components not
+// being moved must be zero, so each driver clears them first.
 void LevelsetTransport::advance(int component, Real dt, const Pack5& velocity) {
+  Kokkos::deep_copy(rate_, 0.0);
   for (int stage = 0; stage < 3; ++stage) {
     fill_ghosts();
     levelset_advection_rate(mesh_.shape(), mesh_.dx(), phi_, component, velocity, band_, rate_);
@@ -52,6 +55,7 @@ void LevelsetTransport::advance(int component, Real dt, const Pack5& velocity) {
 
 void LevelsetTransport::reinitialize(int component) {
   fill_ghosts();
+  Kokkos::deep_copy(rate_, 0.0);
   Kokkos::deep_copy(phi0_, phi_);
   const Real dtau = settings_.reinit_cfl * h_;
   for (int it = 0; it < settings_.reinit_iterations; ++it)
@@ -63,6 +67,20 @@ void LevelsetTransport::reinitialize(int component) {
     }
   hold_far_cells_at_band(mesh_.shape(), mesh_.dx(), phi0_, phi_, component, band_);
   clamp_outside_band(mesh_.shape(), phi_, component, band_);
+  fill_ghosts();
+}
+
+void LevelsetTransport::stage_rate(int component, const Pack5& velocity) {
+  levelset_advection_rate(mesh_.shape(), mesh_.dx(), phi_, component, velocity, band_, rate_);
+}
+
+void LevelsetTransport::stage_combine(int stage, Real dt) {
+  if (stage == 0) rk3_first_stage(dt, phi_, rate_, start_);
+  else rk3_combine(rk3_stage_weights[stage], dt, start_, rate_, phi_);
+}
+
+void LevelsetTransport::end_step() {
+  for (int c = 0; c < int(phi_.extent(1)); ++c) clamp_outside_band(mesh_.shape(), phi_, c, band_);
   fill_ghosts();
 }
 

@@ -28,6 +28,12 @@ class LevelsetTransport {
   // settings.reinit_iterations pseudo-time steps toward a signed distance, contour held.
   void reinitialize(int component);
   void fill_ghosts();
+  // Transport in the stages of a flow solver's TVD-RK3 step, every levelset with its own
+  // material's velocity of that stage: stage_rate for each component (ghosts filled), then
+  // stage_combine. end_step holds every component to the band and fills the ghosts.
+  void stage_rate(int component, const Pack5& velocity);
+  void stage_combine(int stage, Real dt);
+  void end_step();
 
  private:
   Mesh& mesh_;

@@ -1,0 +1,165 @@
+// Kernel of the ghost-fluid extension (ghost_fluid_extension.hpp).
+#include "gfm/ghost_fluid_extension.hpp"
+
+#include "gfm/exact_interface_riemann.hpp"
+#include "gfm/interface_riemann.hpp"
+#include "gfm/probe_interpolation.hpp"
+#include "strength/strength_model.hpp"
+
+namespace pbxshock {
+
+namespace {
+// The normal stress n . S . n of a deviator stored as stress_component orders it (components
+// a 2D run does not store are zero in Primitive::S).
+KOKKOS_INLINE_FUNCTION Real normal_component(const Real* S, const Real* n) {
+  Real s = 0;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) s += n[a] * S[stress_component(a, b)] * n[b];
+  return s;
+}
+
+// Negates the shear traction of one branch's rho S across the plane of normal n, keeping its
+// normal component: S <- S - 2 (t n^T + n t^T), t = S n - (n . S n) n. Then S n = (n.S n) n - t,
+// n . S n is unchanged and S stays traceless (t . n = 0). Only the stored components change.
+KOKKOS_INLINE_FUNCTION void flip_shear_traction(Real* q, const VarLayout& v, int branch, const Real* n) {
+  Real S[6] = {0, 0, 0, 0, 0, 0};
+  for (int c = 0; c < v.n_stress; ++c) S[c] = q[v.stress(branch, c)];
+  Real t[3];
+  const Real snn = normal_component(S, n);
+  for (int a = 0; a < 3; ++a) {
+    t[a] = -snn * n[a];
+    for (int b = 0; b < 3; ++b) t[a] += S[stress_component(a, b)] * n[b];
+  }
+  for (int a = 0; a < 3; ++a)
+    for (int b = a; b < 3; ++b) {
+      const int c = stress_component(a, b);
+      if (c < v.n_stress) q[v.stress(branch, c)] = S[c] - 2 * (t[a] * n[b] + n[a] * t[b]);
+    }
+}
+
+// One side of the interface at its probe: the primitive state, its velocity along N and its
+// normal stress (tension positive).
+struct ProbeSide {
+  Primitive w;
+  Real un, sigma_nn;
+};
+
+KOKKOS_INLINE_FUNCTION ProbeSide probe_side(const FluxModel& fm, const Real* q, const Real* N) {
+  ProbeSide s;
+  s.w = primitive_from_conserved(fm, q);
+  s.un = s.w.u[0] * N[0] + s.w.u[1] * N[1] + s.w.u[2] * N[2];
+  s.sigma_nn = -s.w.p + normal_component(s.w.S, N);
+  return s;
+}
+
+KOKKOS_INLINE_FUNCTION bool usable(const Primitive& w) { return w.rho > 0 && w.c2 > 0; }
+}  // namespace
+
+void extend_ghost_states(const PatchShape& shape, const RealView2& dx, const Pack5& phi,
+                         const GhostFluidMaterials& materials, int m, const GhostBand& band) {
+  const GhostFluidMaterials mats = materials;
+  const Pack5 um = mats.u[m];
+  const FluxModel fm = mats.model[m];
+  const int nvar = fm.vars.nvar, dim = shape.dim;
+  const Real depth = band.depth, delta = band.probe_distance;
+  par_for("extend_ghost_states", interior_box(int(um.extent(0)), shape), KOKKOS_LAMBDA(int p, int k, int j, int i) {
+    const Real level = phi(p, m, k, j, i);
+    if (level >= 0) return;
+    auto write_far = [&]() {
+      for (int v = 0; v < nvar; ++v) um(p, v, k, j, i) = mats.far_state(m, v);
+    };
+    if (level < -depth) return write_far();
+    // Unit normal into m by central differences of phi_m.
+    Real n[3] = {0, 0, 0}, norm2 = 0;
+    for (int d = 0; d < dim; ++d) {
+      const int di = d == 0, dj = d == 1, dk = d == 2;
+      n[d] = (phi(p, m, k + dk, j + dj, i + di) - phi(p, m, k - dk, j - dj, i - di)) / (2 * dx(p, d));
+      norm2 += n[d] * n[d];
+    }
+    if (!(norm2 > 0)) return write_far();
+    const Real inv_norm = 1.0 / math::sqrt(norm2);
+    const Real cell[3] = {Real(i), Real(j), Real(k)};
+    Real pos_a[3], pos_b[3];
+    for (int d = 0; d < 3; ++d) {
+      n[d] *= inv_norm;
+      const Real h = d < dim ? dx(p, d) : 1;
+      pos_a[d] = cell[d] + (-level + delta) * n[d] / h;
+      pos_b[d] = cell[d] + (-level - delta) * n[d] / h;
+    }
+    Real q[max_flux_variables];
+    if (!interpolate_inside(um, phi, m, p, dim, pos_a, 0, nvar, q)) return write_far();
+    // N = -n points from m to the other side.
+    const Real N[3] = {-n[0], -n[1], -n[2]};
+    const ProbeSide a = probe_side(fm, q, N);
+    if (!usable(a.w)) return write_far();
+    int other = -1;
+    Real largest = 0;
+    for (int c = 0; c < mats.count; ++c) {
+      if (c == m) continue;
+      Real level_c;
+      interpolate_inside(phi, phi, -1, p, dim, pos_b, c, 1, &level_c);
+      if (level_c > largest) {
+        largest = level_c;
+        other = c;
+      }
+    }
+    // The interface state: against void (or sides that separate) the acoustic release to zero
+    // traction; between fluids the exact Riemann problem; with a solid on either side the
+    // acoustic contact of the elastic impedances rho c_L.
+    const Real impedance_a = a.w.rho * math::sqrt(a.w.c2);
+    InterfaceState star = acoustic_free_surface(InterfaceSide{a.un, a.sigma_nn, impedance_a});
+    Real rho = 0;  // set by the exact solver; else the acoustic estimate below
+    if (other >= 0) {
+      Real qb[max_flux_variables];
+      const FluxModel fb = mats.model[other];
+      if (interpolate_inside(mats.u[other], phi, other, p, dim, pos_b, 0, fb.vars.nvar, qb)) {
+        const ProbeSide b = probe_side(fb, qb, N);
+        if (usable(b.w)) {
+          // A weak jump (relative pressure and velocity differences below 1e-3 of the
+          // stiffness rho c^2 and of c) is solved acoustically: the exact solution differs
+          // from it at second order, 1e-6, and most ghost cells of a quiet interface are there.
+          const Real stiffness = math::fmin(a.w.rho * a.w.c2, b.w.rho * b.w.c2);
+          const Real speed = math::fmin(math::sqrt(a.w.c2), math::sqrt(b.w.c2));
+          const bool weak = math::fabs(a.sigma_nn - b.sigma_nn) < 1e-3 * stiffness && math::fabs(a.un - b.un) < 1e-3 * speed;
+          if (fm.vars.n_branches == 0 && fb.vars.n_branches == 0 && !weak) {
+            const RiemannStar s = exact_interface_riemann(fm.eos, RiemannSide{a.w.rho, a.w.e, a.un}, fb.eos,
+                                                          RiemannSide{b.w.rho, b.w.e, b.un});
+            // Sides that separate (cavitation) are two free surfaces: the release above.
+            if (s.converged && !s.vacuum) {
+              star = InterfaceState{s.u, -s.p};
+              rho = s.rho_a;
+            }
+          } else {
+            star = acoustic_contact(InterfaceSide{a.un, a.sigma_nn, impedance_a},
+                                    InterfaceSide{b.un, b.sigma_nn, b.w.rho * math::sqrt(b.w.c2)});
+          }
+        }
+      }
+    }
+    if (!(rho > 0)) {
+      // Linear in the normal stress, bounded at half the density well inside the EOS's domain
+      // (ghost/free_surface.hpp).
+      const Real rho_lin = a.w.rho - (star.sigma_nn - a.sigma_nn) / a.w.c2;
+      rho = rho_lin > 0.5 * a.w.rho ? rho_lin : 0.5 * a.w.rho;
+    }
+    // The ghost keeps m's deviator (shear traction flipped below), so its pressure makes the
+    // normal stress the interface's: -p + S_nn = sigma*.
+    const Real pressure = normal_component(a.w.S, N) - star.sigma_nn;
+    const EosForm f = eos_form(fm.eos, rho);
+    const Real e = (pressure - f.curve.a) / f.curve.b;
+    const Real ratio = rho / a.w.rho;
+    for (int v = cons::count; v < nvar; ++v) q[v] *= ratio;  // rho S_b and rho Y: S and Y kept
+    for (int b = 0; b < fm.vars.n_branches; ++b) flip_shear_traction(q, fm.vars, b, N);
+    Real kinetic = 0;
+    for (int d = 0; d < 3; ++d) {
+      const Real u = a.w.u[d] + (star.u_n - a.un) * N[d];
+      q[cons::momentum(d)] = rho * u;
+      kinetic += 0.5 * rho * u * u;
+    }
+    q[cons::density] = rho;
+    q[cons::energy] = rho * e + kinetic;
+    for (int v = 0; v < nvar; ++v) um(p, v, k, j, i) = q[v];
+  });
+}
+
+}  // namespace pbxshock

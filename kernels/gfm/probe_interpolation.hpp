@@ -1,0 +1,54 @@
+// Multilinear interpolation of a pack at a point given in fractional cell indices of one patch
+// (cell centres at integer indices, ghosts included): the probe states of the ghost-fluid
+// method. The point is clamped to the pack's cells, so a probe can never read outside it.
+// Only the corners inside one material (its levelset >= 0) take part, their weights
+// renormalised: a probe never reads a ghost value, so the extension of one material neither
+// races with its own writes nor depends on the order in which materials are extended.
+#pragma once
+#include "core/patch_shape.hpp"
+
+namespace pbxshock {
+
+// out[v - v0] for v in [v0, v0 + count) at position pos[0..2] (i, j, k) of patch p, from the
+// corners where phi(p, inside, ...) >= 0 (every corner when inside < 0); directions at or beyond dim are not interpolated
+// (pos there is the cell's own index). Returns false (out zero) when no corner is inside.
+KOKKOS_INLINE_FUNCTION bool interpolate_inside(const Pack5& u, const Pack5& phi, int inside, int p, int dim,
+                                               const Real* pos, int v0, int count, Real* out) {
+  int base[3];
+  Real w[3];
+  const int extent[3] = {int(u.extent(4)), int(u.extent(3)), int(u.extent(2))};
+  for (int d = 0; d < 3; ++d) {
+    if (d >= dim) {
+      base[d] = int(pos[d]);
+      w[d] = 0;
+      continue;
+    }
+    Real x = pos[d];
+    if (x < 0) x = 0;
+    if (x > extent[d] - 1) x = extent[d] - 1;
+    int b = int(math::floor(x));
+    if (b > extent[d] - 2) b = extent[d] - 2;
+    base[d] = b;
+    w[d] = x - b;
+  }
+  for (int v = 0; v < count; ++v) out[v] = 0;
+  Real total = 0;
+  const int corners = 1 << dim;
+  for (int c = 0; c < corners; ++c) {
+    Real weight = 1;
+    int idx[3] = {base[0], base[1], base[2]};
+    for (int d = 0; d < dim; ++d) {
+      const int up = (c >> d) & 1;
+      idx[d] += up;
+      weight *= up ? w[d] : 1 - w[d];
+    }
+    if (weight == 0 || (inside >= 0 && !(phi(p, inside, idx[2], idx[1], idx[0]) >= 0))) continue;
+    total += weight;
+    for (int v = 0; v < count; ++v) out[v] += weight * u(p, v0 + v, idx[2], idx[1], idx[0]);
+  }
+  if (!(total > 0)) return false;
+  for (int v = 0; v < count; ++v) out[v] /= total;
+  return true;
+}
+
+}  // namespace pbxshock

@@ -1,0 +1,14 @@
+// Non-penetration of several materials' levelsets (issue 9, item 2): where two or more are
+// positive, the largest wins and each other positive one is clipped to minus the winner's
+// value, so the cell belongs to one material and the loser's contour moves to the winner's.
+// Gaps (every levelset negative) are void and are left alone: this step never closes them.
+// Reinitialization afterwards restores the clipped levelsets to signed distances.
+#pragma once
+#include "core/patch_shape.hpp"
+
+namespace pbxshock {
+
+// phi: (patch, material, k, j, i); interior cells of every component.
+void clip_overlapping_levelsets(const PatchShape& shape, const Pack5& phi);
+
+}  // namespace pbxshock

@@ -1,0 +1,106 @@
+// Orchestration of a multi-material step: per stage, every material's ghosts are filled (halo
+// exchange, ghost-fluid extension, halo exchange), the levelset rates are taken from each
+// material's velocity, then each material's stage and the levelsets' stage are combined.
+#include "solver/ghost_fluid_solver.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "levelset/levelset_velocity.hpp"
+#include "levelset/non_penetration.hpp"
+#include "mesh/halo_plan.hpp"
+
+namespace pbxshock {
+
+GhostFluidSolver::GhostFluidSolver(Mesh& mesh, const std::vector<GhostFluidMaterial>& materials,
+                                   const SchemeParams& scheme, const GhostFluidSettings& settings)
+    : mesh_(mesh), settings_(settings), levelsets_(mesh, int(materials.size()), settings.levelset) {
+  const PatchShape& s = mesh.shape();
+  const int nmat = int(materials.size());
+  if (nmat < 1 || nmat > max_materials)
+    throw std::invalid_argument("GhostFluidSolver: " + std::to_string(nmat) + " materials (1 to " +
+                                std::to_string(max_materials) + " supported)");
+  for (int d = 0; d < s.dim; ++d)
+    if (s.ng[d] < gfm_ghost_layers || s.n[d] < gfm_ghost_layers)
+      throw std::invalid_argument("GhostFluidSolver: patches need " + std::to_string(gfm_ghost_layers) +
+                                  " ghost layers and at least as many cells per direction");
+  int widest = 0;
+  for (const auto& m : materials) widest = std::max(widest, m.model.vars.nvar);
+  if (mesh.halo().map.vars.nvar < std::max(widest, nmat))
+    throw std::invalid_argument("GhostFluidSolver: the mesh's halo plan holds fewer values per cell than a material");
+  device_.count = nmat;
+  device_.far_state = RealView2("gfm_far_states", nmat, widest);
+  auto far = Kokkos::create_mirror(device_.far_state);
+  for (int m = 0; m < nmat; ++m) {
+    const auto& mat = materials[m];
+    if (int(mat.far_state.size()) != mat.model.vars.nvar)
+      throw std::invalid_argument("GhostFluidSolver: material " + std::to_string(m) + "'s far state has " +
+                                  std::to_string(mat.far_state.size()) + " values for " +
+                                  std::to_string(mat.model.vars.nvar) + " variables");
+    solvers_.push_back(std::make_unique<HydroSolver>(mesh, mat.model, scheme, settings.cfl, settings.max_dt));
+    device_.model[m] = flux_model(mat.model);
+    device_.u[m] = solvers_.back()->conserved();
+    for (int v = 0; v < mat.model.vars.nvar; ++v) far(m, v) = mat.far_state[v];
+  }
+  Kokkos::deep_copy(device_.far_state, far);
+  double h = 1e300;
+  for (int d = 0; d < s.dim; ++d) h = std::min(h, (mesh.spec().hi[d] - mesh.spec().lo[d]) / double(mesh.spec().cells[d]));
+  band_.depth = (eno3_ghosts + 0.5) * h;
+  band_.probe_distance = 1.5 * h;
+  if (levelsets_.band() < band_.depth + band_.probe_distance)
+    throw std::invalid_argument("GhostFluidSolver: the levelset band must reach past the ghost band and its probes (" +
+                                std::to_string((band_.depth + band_.probe_distance) / h) + " cells)");
+  velocity_ = Pack5("gfm_levelset_velocity", mesh.num_local(), s.dim, s.total(2), s.total(1), s.total(0));
+}
+
+void GhostFluidSolver::fill_ghosts() {
+  levelsets_.fill_ghosts();
+  for (auto& solver : solvers_) solver->fill_ghosts(solver->conserved());
+  for (int m = 0; m < count(); ++m)
+    extend_ghost_states(mesh_.shape(), mesh_.dx(), levelsets_.phi(), device_, m, band_);
+  for (auto& solver : solvers_) solver->fill_ghosts(solver->conserved());
+  ghosts_current_ = true;
+}
+
+double GhostFluidSolver::stable_dt() {
+  double dt = 1e300;
+  for (int m = 0; m < count(); ++m) {
+    MaterialCells cells;
+    cells.phi = levelsets_.phi();
+    cells.component = m;
+    cells.ghost_depth = band_.depth;
+    dt = std::min(dt, solvers_[m]->stable_dt(cells));
+  }
+  return dt;
+}
+
+void GhostFluidSolver::step(double dt) {
+  bool reacts = false;
+  for (auto& solver : solvers_) {
+    solver->react(0.5 * dt);
+    reacts = reacts || solver->material().reactive;
+  }
+  for (int stage = 0; stage < 3; ++stage) {
+    // The ghosts of the last step's end are still current unless chemistry changed the state.
+    if (stage > 0 || reacts || !ghosts_current_) fill_ghosts();
+    for (int m = 0; m < count(); ++m) {
+      material_velocity(mesh_.shape().dim, conserved(m), velocity_);
+      levelsets_.stage_rate(m, velocity_);
+    }
+    for (auto& solver : solvers_) solver->stage(stage, dt);
+    levelsets_.stage_combine(stage, dt);
+  }
+  levelsets_.end_step();
+  clip_overlapping_levelsets(mesh_.shape(), levelsets_.phi());
+  ++steps_;
+  if (settings_.reinit_interval > 0 && steps_ % settings_.reinit_interval == 0)
+    for (int m = 0; m < count(); ++m) levelsets_.reinitialize(m);
+  else
+    levelsets_.fill_ghosts();
+  for (auto& solver : solvers_) solver->react(0.5 * dt);
+  // Current ghost bands for the next time step's bound and for anyone reading the state.
+  fill_ghosts();
+}
+
+}  // namespace pbxshock

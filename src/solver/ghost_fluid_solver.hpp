@@ -1,0 +1,77 @@
+// The multi-material solver on one rank's patches: one HydroSolver (pack, stages, chemistry,
+// time step) per material, coupled through the ghost-fluid method (SPEC §4): each material's
+// levelset moves with its own velocity in the same TVD-RK3 stages as the flow, and before
+// every stage every material's ghost band is filled from interface Riemann problems
+// (gfm/ghost_fluid_extension.hpp). After each step the levelsets are held apart (non-
+// penetration) and, every reinit_interval steps, reinitialized to signed distances.
+//
+// What this version does not do yet (issue 9): the Riemann problem ignores strength (sigma_nn
+// is -p) and uses the exact fluid solver everywhere; bonded/unbonded interfaces, debonding and
+// contact on closure are not modelled (every material-material interface is a frictionless
+// contact, every material-void one a free surface); decks, outputs and checkpoints do not know
+// it. Tested by unit_tests/test_ghost_fluid.cpp.
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "gfm/ghost_fluid_extension.hpp"
+#include "solver/hydro_solver.hpp"
+#include "solver/levelset_transport.hpp"
+
+namespace pbxshock {
+
+struct GhostFluidMaterial {
+  MaterialModel model;
+  // The conserved state (in the model's layout) its cells far outside it hold: any admissible
+  // state, never read by a real cell's flux.
+  std::vector<Real> far_state;
+};
+
+struct GhostFluidSettings {
+  double cfl = 0.5;
+  double max_dt = 0;  // 0: no limit
+  LevelsetSettings levelset;
+  int reinit_interval = 5;  // steps between reinitializations; 0: never
+};
+
+class GhostFluidSolver {
+ public:
+  // The mesh needs shape().ng >= gfm_ghost_layers in every direction in use and a halo plan
+  // whose buffers hold the largest material layout and one value per material.
+  GhostFluidSolver(Mesh& mesh, const std::vector<GhostFluidMaterial>& materials, const SchemeParams& scheme,
+                   const GhostFluidSettings& settings);
+
+  int count() const { return int(solvers_.size()); }
+  Pack5 conserved(int m) const { return solvers_[m]->conserved(); }
+  const MaterialModel& material(int m) const { return solvers_[m]->material(); }
+  // The levelsets: (patch, material, k, j, i), > 0 inside. Set them (fill or write, then
+  // fill_ghosts) and every material's state everywhere before the first step.
+  LevelsetTransport& levelsets() { return levelsets_; }
+  // Largest stable dt over every material's cells and ghost band, all ranks (collective).
+  double stable_dt();
+  void step(double dt);
+  long steps() const { return steps_; }
+  // Exchanges every pack's halos, extends every material into its ghost band and exchanges
+  // again, so ghost bands are current (done by step; call it after setting the state).
+  void fill_ghosts();
+  const GhostBand& band() const { return band_; }
+
+ private:
+  Mesh& mesh_;
+  GhostFluidSettings settings_;
+  std::vector<std::unique_ptr<HydroSolver>> solvers_;
+  LevelsetTransport levelsets_;
+  GhostFluidMaterials device_;
+  GhostBand band_;
+  Pack5 velocity_;  // one material's velocity at a time, for its levelset
+  long steps_ = 0;
+  // Whether the ghost bands match the state: true after fill_ghosts, which a caller that
+  // writes the state must call before the next step.
+  bool ghosts_current_ = false;
+};
+
+// Ghost layers the ghost-fluid method needs (a ghost cell 3.5 cells out, its probe 1.5 cells
+// inside the interface, one more cell for the interpolation).
+constexpr int gfm_ghost_layers = 6;
+
+}  // namespace pbxshock

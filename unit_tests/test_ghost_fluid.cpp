@@ -1,0 +1,365 @@
+// The ghost-fluid solver (solver/ghost_fluid_solver, gfm/ghost_fluid_extension): issue 9's
+// gas-water shock tube. Water (stiffened gas rho 1000, p 1 GPa, gamma 4.4, p_inf 0.6 GPa) at
+// x < 0.7 m against air (ideal gas rho 50, p 1 bar, gamma 1.4), two materials with their own
+// packs and levelsets on a 2D mesh one patch high, 8 patches along x.
+// The reference is the exact Riemann solution computed here from Toro's closed-form wave
+// functions for the stiffened gas ("Riemann Solvers and Numerical Methods for Fluid Dynamics",
+// 3rd ed., §4.2, with p replaced by p + p_inf), solved by bisection: independent of the
+// solver's own exact Riemann kernel, which works on the general Mie-Grueneisen form.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "core/variables.hpp"
+#include "ic/set_initial_state.hpp"
+#include "run/piston_inflow.hpp"
+#include "solver/ghost_fluid_solver.hpp"
+
+using namespace pbxshock;
+
+namespace {
+struct Gas {
+  double rho, p, gamma, p_inf;
+};
+
+// Toro's f_K(p) for a stiffened gas (shock branch above p_K, rarefaction below).
+double wave_function(const Gas& k, double p) {
+  const double g = k.gamma, pk = k.p + k.p_inf, pp = p + k.p_inf;
+  if (p > k.p) {
+    const double A = 2 / ((g + 1) * k.rho), B = (g - 1) / (g + 1) * pk;
+    return (p - k.p) * std::sqrt(A / (pp + B));
+  }
+  const double c = std::sqrt(g * pk / k.rho);
+  return 2 * c / (g - 1) * (std::pow(pp / pk, (g - 1) / (2 * g)) - 1);
+}
+
+struct Star {
+  double p, u;
+};
+
+Star exact_star(const Gas& left, const Gas& right) {
+  double lo = 1, hi = std::max(left.p, right.p) * 10;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (wave_function(left, mid) + wave_function(right, mid) > 0 ? hi : lo) = mid;
+  }
+  const double p = 0.5 * (lo + hi);
+  return {p, 0.5 * (wave_function(right, p) - wave_function(left, p))};
+}
+
+MaterialModel gas_model(const Gas& g) {
+  MaterialModel m;
+  m.eos.kind = g.p_inf > 0 ? EosKind::stiffened_gas : EosKind::ideal_gas;
+  m.eos.gamma = g.gamma;
+  m.eos.p_inf = g.p_inf;
+  m.vars = make_layout(2, 0, false);
+  return m;
+}
+
+// A cell of the composite solution: the state of the material whose levelset is largest.
+struct Sample {
+  double x, p, u, rho;
+  int material;
+};
+
+std::vector<Sample> composite_line(GhostFluidSolver& solver, Mesh& mesh) {
+  const auto& s = mesh.shape();
+  auto phi = Kokkos::create_mirror(solver.levelsets().phi());
+  Kokkos::deep_copy(phi, solver.levelsets().phi());
+  std::vector<decltype(phi)> u;
+  for (int m = 0; m < solver.count(); ++m) {
+    u.push_back(Kokkos::create_mirror(solver.conserved(m)));
+    Kokkos::deep_copy(u.back(), solver.conserved(m));
+  }
+  std::vector<Sample> line;
+  const int j = s.begin(1) + s.n[1] / 2;
+  for (int p = 0; p < mesh.num_local(); ++p)
+    for (int i = s.begin(0); i < s.end(0); ++i) {
+      int m = 0;
+      for (int c = 1; c < solver.count(); ++c)
+        if (phi(p, c, 0, j, i) > phi(p, m, 0, j, i)) m = c;
+      Real q[max_flux_variables];
+      for (int v = 0; v < solver.material(m).vars.nvar; ++v) q[v] = u[m](p, v, 0, j, i);
+      const Primitive w = primitive_from_conserved(flux_model(solver.material(m)), q);
+      line.push_back({mesh.geometry(p).x0[0] + (i - s.ng[0] + 0.5) * mesh.geometry(p).dx[0], w.p, w.u[0], w.rho, m});
+    }
+  std::sort(line.begin(), line.end(), [](const Sample& a, const Sample& b) { return a.x < b.x; });
+  return line;
+}
+
+// A 1D problem on a 2D mesh one patch (6 cells) high and 8 patches long over [0, length]:
+// material 0 at x < split, material 1 beyond, each pack holding its far state everywhere.
+struct Tube {
+  std::vector<GhostFluidMaterial> materials;
+  double length = 1, split = 0.7, t_end = 0;
+  int cells = 400;
+  BoundaryConditions bc;
+};
+
+struct TubeResult {
+  std::vector<Sample> line;
+  double interface_x = 0;
+  long steps = 0;
+  double mass_before[2] = {0, 0}, mass_after[2] = {0, 0};  // per unit cross-section, kg/m^2
+};
+
+// Each material's mass per unit cross-section along the line: its density over its cells.
+void line_masses(const std::vector<Sample>& line, double dx, double* mass) {
+  mass[0] = mass[1] = 0;
+  for (const auto& c : line) mass[c.material] += c.rho * dx;
+}
+
+TubeResult run_tube(const Tube& tube) {
+  MeshSpec spec;
+  spec.dim = 2;
+  spec.cells = {tube.cells, 6, 1};
+  spec.patch_cells = {tube.cells / 8, 6, 1};
+  spec.hi = {tube.length, 6 * tube.length / tube.cells, 1.0};
+  spec.ghost_layers = gfm_ghost_layers;
+  int widest = 0;
+  for (const auto& m : tube.materials) widest = std::max(widest, m.model.vars.nvar);
+  Mesh mesh(spec, tube.bc, 0, 1, make_layout(2, 0, false));
+  GhostFluidSettings settings;
+  settings.cfl = 0.5;
+  settings.levelset.band_cells = 8;
+  GhostFluidSolver solver(mesh, tube.materials, SchemeParams(), settings);
+  const auto& s = mesh.shape();
+  const double band = solver.levelsets().band();
+  auto phi = Kokkos::create_mirror(solver.levelsets().phi());
+  for (int p = 0; p < mesh.num_local(); ++p)
+    for (int j = 0; j < s.total(1); ++j)
+      for (int i = 0; i < s.total(0); ++i) {
+        const double x = mesh.geometry(p).x0[0] + (i - s.ng[0] + 0.5) * mesh.geometry(p).dx[0];
+        phi(p, 0, 0, j, i) = std::clamp(tube.split - x, -band, band);
+        phi(p, 1, 0, j, i) = std::clamp(x - tube.split, -band, band);
+      }
+  Kokkos::deep_copy(solver.levelsets().phi(), phi);
+  for (int m = 0; m < 2; ++m) {
+    auto u = Kokkos::create_mirror(solver.conserved(m));
+    const auto& far = tube.materials[m].far_state;
+    for (int p = 0; p < mesh.num_local(); ++p)
+      for (int v = 0; v < int(far.size()); ++v)
+        for (int j = 0; j < s.total(1); ++j)
+          for (int i = 0; i < s.total(0); ++i) u(p, v, 0, j, i) = far[v];
+    Kokkos::deep_copy(solver.conserved(m), u);
+  }
+  solver.fill_ghosts();
+  TubeResult r;
+  const double dx = tube.length / tube.cells;
+  line_masses(composite_line(solver, mesh), dx, r.mass_before);
+  double t = 0;
+  while (t < tube.t_end) {
+    const double dt = std::min(solver.stable_dt(), tube.t_end - t);
+    solver.step(dt);
+    t += dt;
+  }
+  r.line = composite_line(solver, mesh);
+  line_masses(r.line, dx, r.mass_after);
+  r.steps = solver.steps();
+  for (size_t n = 1; n < r.line.size(); ++n)
+    if (r.line[n - 1].material == 0 && r.line[n].material == 1) r.interface_x = 0.5 * (r.line[n - 1].x + r.line[n].x);
+  return r;
+}
+
+// The conserved state at rest with density rho and pressure p.
+std::vector<Real> at_rest(const MaterialModel& m, double rho, double p) {
+  FlowState f;
+  f.rho = rho;
+  f.p = p;
+  std::vector<Real> q(m.vars.nvar, 0.0);
+  q[cons::density] = rho;
+  q[cons::energy] = rho * initial_specific_energy(m, f);
+  return q;
+}
+}  // namespace
+
+// Star pressure and velocity within 1 % of the exact solution (the issue's bound), averaged over
+// the 40 water cells behind the interface; the interface where the contact is (u* t + 0.7
+// within 2 cells); and no oscillation across the interface: from 40 cells behind it to 4 cells
+// before the (smeared) air shock, pressure and velocity stay within 1 % of their exact values.
+// Measured at 400 cells: p* and u* within 3e-5; in that window pressure wiggles by +-0.5 %
+// (strictly it is not monotone; the wiggles sit where the interface has swept) and velocity by
+// 0.02 %; the water beside the interface is up to 1 % too light (the ghost-fluid method's
+// entropy error, "overheating"). Farther back, at the rarefaction tail, the single-material
+// scheme undershoots the pressure by 11 % (stiffened-gas pressure is a small difference of
+// large terms there); that is no interface effect and outside the window.
+// Mass: the ghost-fluid method does not conserve. Bound: one cell of star density per
+// material (rho* dx), the mass a misplaced interface cell carries; that is 0.29 % of the water
+// and 4.8 % of the air here.
+TEST(GhostFluid, GasWaterShockTube) {
+  const Gas water{1000, 1e9, 4.4, 6e8}, air{50, 1e5, 1.4, 0};
+  const Star star = exact_star(water, air);
+  const int cells = 400;
+  const double t_end = 2.4e-4, dx = 1.0 / cells;
+  Tube tube;
+  tube.cells = cells;
+  tube.t_end = t_end;
+  tube.materials = {{gas_model(water), at_rest(gas_model(water), water.rho, water.p)},
+                    {gas_model(air), at_rest(gas_model(air), air.rho, air.p)}};
+  const TubeResult r = run_tube(tube);
+  const double contact = 0.7 + star.u * t_end;
+  // The exact air shock and the star densities.
+  const double rho_air_star = air.rho * (star.p / air.p + 1.0 / 6.0) / (star.p / air.p / 6.0 + 1.0);
+  const double shock = 0.7 + star.u * t_end * rho_air_star / (rho_air_star - air.rho);
+  const double rho_water_star = water.rho * std::pow((star.p + water.p_inf) / (water.p + water.p_inf), 1 / water.gamma);
+  double p_sum = 0, u_sum = 0, n = 0, worst_p = 0, worst_u = 0;
+  for (const auto& c : r.line) {
+    if (c.x < contact - 40 * dx || c.x > shock - 4 * dx) continue;
+    worst_p = std::max(worst_p, std::fabs(c.p / star.p - 1));
+    worst_u = std::max(worst_u, std::fabs(c.u / star.u - 1));
+    if (c.x > contact - 40 * dx && c.x < contact) {
+      p_sum += c.p;
+      u_sum += c.u;
+      n += 1;
+    }
+  }
+  const double p_mean = p_sum / n, u_mean = u_sum / n;
+  std::printf("gas-water tube, %d cells: p* %.6e (exact %.6e), u* %.3f (exact %.3f) m/s, interface %.5f (exact %.5f); "
+              "star region worst p %.2e, u %.2e\n",
+              cells, p_mean, star.p, u_mean, star.u, r.interface_x, contact, worst_p, worst_u);
+  EXPECT_NEAR(star.p, 1.41905e7, 1e3);  // the closed form's own check (test_exact_interface_riemann.cpp)
+  EXPECT_LT(std::fabs(p_mean / star.p - 1), 0.01);
+  EXPECT_LT(std::fabs(u_mean / star.u - 1), 0.01);
+  EXPECT_LT(std::fabs(r.interface_x - contact), 2 * dx);
+  EXPECT_LT(worst_p, 0.01);
+  EXPECT_LT(worst_u, 0.01);
+  const double drift_water = r.mass_after[0] - r.mass_before[0], drift_air = r.mass_after[1] - r.mass_before[1];
+  std::printf("mass drift: water %.3e kg/m2 (%.2e relative), air %.3e kg/m2 (%.2e relative); bound rho* dx = %.3e, %.3e\n",
+              drift_water, drift_water / r.mass_before[0], drift_air, drift_air / r.mass_before[1],
+              rho_water_star * dx, rho_air_star * dx);
+  EXPECT_LT(std::fabs(drift_water), rho_water_star * dx);
+  EXPECT_LT(std::fabs(drift_air), rho_air_star * dx);
+}
+
+namespace {
+// A Rankine-Hugoniot solver of this test's own: the shock from (rho0, e0) at rest (in its
+// frame) with particle-velocity jump du. Along the compression eta = 1 - rho0/rho the energy
+// jump e = e0 + (p + p0) eta / (2 rho0) and p = a(rho) + b(rho) e give p in closed form,
+//   p = (a + b (e0 + p0 dv / 2)) / (1 - b dv / 2),  dv = eta / rho0,
+// and du = sqrt((p - p0) dv) grows with eta; bisection on eta finds the shock.
+struct ShockedState {
+  double rho, e, p;
+};
+
+ShockedState shock_with_jump(const EosParams& eos, double rho0, double e0, double du) {
+  const double p0 = eos_pressure(eos, rho0, e0);
+  auto state = [&](double eta) {
+    const double rho = rho0 / (1 - eta), dv = eta / rho0;
+    const EosForm f = eos_form(eos, rho);
+    const double p = (f.curve.a + f.curve.b * (e0 + 0.5 * p0 * dv)) / (1 - 0.5 * f.curve.b * dv);
+    return ShockedState{rho, e0 + 0.5 * (p + p0) * dv, p};
+  };
+  double lo = 0, hi = 0.5;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    const ShockedState s = state(mid);
+    (std::sqrt(std::max(s.p - p0, 0.0) * mid / rho0) > du ? hi : lo) = mid;
+  }
+  return state(0.5 * (lo + hi));
+}
+
+MaterialModel fluid_model(const EosParams& eos) {
+  MaterialModel m;
+  m.eos = eos;
+  m.vars = make_layout(2, 0, false);
+  return m;
+}
+
+struct ImpedanceCase {
+  double up;
+};
+
+class PlanarBinderToHmx : public ::testing::TestWithParam<ImpedanceCase> {};
+}  // namespace
+
+// Issue 9: a piston at Up drives a shock into Estane (Us-Up 1190, 1750, 2.2, Gamma 1), which
+// meets HMX (Birch-Murnaghan, SPEC §2.1), both without strength. The exact impedance match of
+// the same EOS (shock_with_jump above): the HMX shock from rest at u2 and the Estane reflected
+// shock from its first shocked state (Up) down to u2 reach the same pressure p2. Asserted: the
+// transmitted HMX plateau and the reflected Estane plateau within 0.5 % (the issue's bound) of
+// p2 and u2, sampled away from the smeared shocks and the interface.
+TEST_P(PlanarBinderToHmx, TransmittedAndReflectedStatesMatchTheImpedanceMatch) {
+  const double up = GetParam().up;
+  EosParams estane;
+  estane.kind = EosKind::us_up;
+  estane.rho0 = 1190;
+  estane.c0 = 1750;
+  estane.s = 2.2;
+  estane.gamma0 = 1.0;
+  EosParams hmx;
+  hmx.kind = EosKind::birch_murnaghan;
+  const MaterialModel binder = fluid_model(estane), crystal = fluid_model(hmx);
+  Tube tube;
+  tube.length = 1e-3;
+  tube.split = 0.3e-3;
+  tube.cells = 400;
+  tube.materials = {{binder, at_rest(binder, estane.rho0, 0)}, {crystal, at_rest(crystal, hmx.rho0, 0)}};
+  tube.bc.kind[0] = BoundaryKind::piston;
+  tube.bc.piston_speed[0] = up;
+  InitialCondition ic;
+  ic.state[0].rho = estane.rho0;
+  ic.state[0].p = 0;
+  MeshSpec spec;
+  spec.hi = {tube.length, 1, 1};
+  set_piston_inflow_states(tube.bc, binder, ic, spec);
+  // Exact states.
+  const double e_binder = tube.materials[0].far_state[cons::energy] / estane.rho0;
+  const double e_crystal = tube.materials[1].far_state[cons::energy] / hmx.rho0;
+  const ShockedState first = shock_with_jump(estane, estane.rho0, e_binder, up);
+  const double us_binder = up / (1 - estane.rho0 / first.rho);
+  double lo = 0, hi = up;
+  for (int it = 0; it < 200; ++it) {
+    const double u2 = 0.5 * (lo + hi);
+    const double p_crystal = shock_with_jump(hmx, hmx.rho0, e_crystal, u2).p;
+    const double p_binder = shock_with_jump(estane, first.rho, first.e, up - u2).p;
+    (p_crystal > p_binder ? hi : lo) = u2;
+  }
+  const double u2 = 0.5 * (lo + hi);
+  const ShockedState transmitted = shock_with_jump(hmx, hmx.rho0, e_crystal, u2);
+  const double p2 = transmitted.p;
+  // Run until the transmitted shock is 0.35 mm into the HMX.
+  const double arrival = tube.split / us_binder;
+  const double us_crystal = u2 / (1 - hmx.rho0 / transmitted.rho);
+  tube.t_end = arrival + 0.35e-3 / us_crystal;
+  const TubeResult r = run_tube(tube);
+  const double dx = tube.length / tube.cells;
+  // Shock fronts from the profile: the transmitted one is the last cell above p2 / 2; the
+  // reflected one the first cell above (p1 + p2) / 2.
+  double front = 0, back = tube.length;
+  for (const auto& c : r.line) {
+    if (c.p > 0.5 * p2) front = c.x;
+    if (c.p > 0.5 * (first.p + p2) && c.x < back) back = c.x;
+  }
+  double pc = 0, uc = 0, nc = 0, pb = 0, ub = 0, nb = 0;
+  for (const auto& c : r.line) {
+    if (c.material == 1 && c.x > r.interface_x + 10 * dx && c.x < front - 10 * dx) {
+      pc += c.p;
+      uc += c.u;
+      nc += 1;
+    }
+    if (c.material == 0 && c.x > back + 10 * dx && c.x < r.interface_x - 10 * dx) {
+      pb += c.p;
+      ub += c.u;
+      nb += 1;
+    }
+  }
+  ASSERT_GT(nc, 5);
+  ASSERT_GT(nb, 5);
+  pc /= nc;
+  uc /= nc;
+  pb /= nb;
+  ub /= nb;
+  std::printf("Estane -> HMX at Up %.0f m/s (%ld steps): exact p2 %.5e Pa, u2 %.2f m/s (Estane first shock %.5e Pa); "
+              "HMX plateau p %.5e u %.2f, Estane reflected p %.5e u %.2f\n",
+              up, r.steps, p2, u2, first.p, pc, uc, pb, ub);
+  EXPECT_LT(std::fabs(pc / p2 - 1), 0.005);
+  EXPECT_LT(std::fabs(uc / u2 - 1), 0.005);
+  EXPECT_LT(std::fabs(pb / p2 - 1), 0.005);
+  EXPECT_LT(std::fabs(ub / u2 - 1), 0.005);
+}
+
+INSTANTIATE_TEST_SUITE_P(Pistons, PlanarBinderToHmx, ::testing::Values(ImpedanceCase{1500}, ImpedanceCase{2500}),
+                         [](const auto& info) { return "Up" + std::to_string(int(info.param.up)); });
