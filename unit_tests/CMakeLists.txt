@@ -65,7 +65,7 @@ add_test(NAME mpi2.too_few_patches_exits_2 COMMAND bash -c
 set_tests_properties(mpi2.too_few_patches_exits_2 PROPERTIES TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1" PROCESSORS 2)
 # The physics tests again on 2 ranks: patches split across ranks, halos over MPI.
 add_test(NAME mpi2.physics_tests COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock_tests>
-         --gtest_filter=Conservation.*:Restart.*:IsentropicVortex.*:ShockTube.*:Boundaries.*:EulerFlux.Uniform*:Outputs.*:Materials/Hugoniot.*Up1500:ElasticPlastic.PistonMatchesExactPack:Tarver.*Solver:Conduction.*)
+         --gtest_filter=Conservation.*:Restart.*:GhostFluid.RankAndPatch*:IsentropicVortex.*:ShockTube.*:Boundaries.*:EulerFlux.Uniform*:Outputs.*:Materials/Hugoniot.*Up1500:ElasticPlastic.PistonMatchesExactPack:Tarver.*Solver:Conduction.*)
 set_tests_properties(mpi2.physics_tests PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false" PROCESSORS 2)
 # ParaView opens the XDMF sidecars (only where Debian's python3-paraview is installed; it is
 # not a build dependency).

@@ -7,6 +7,7 @@
 // 3rd ed., §4.2, with p replaced by p + p_inf), solved by bisection: independent of the
 // solver's own exact Riemann kernel, which works on the general Mie-Grueneisen form.
 #include <gtest/gtest.h>
+#include <mpi.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,6 +18,7 @@
 #include "ic/set_initial_state.hpp"
 #include "run/piston_inflow.hpp"
 #include "solver/ghost_fluid_solver.hpp"
+#include "material_fixtures.hpp"
 
 using namespace pbxshock;
 
@@ -59,13 +61,23 @@ MaterialModel gas_model(const Gas& g) {
   return m;
 }
 
+// The centre of cell i (pack index) of local patch p along x, from its global index, so the
+// value does not depend on how the line is cut into patches.
+double cell_centre(const Mesh& mesh, int p, int i) {
+  const auto& g = mesh.geometry(p);
+  const long first = std::lround((g.x0[0] - mesh.spec().lo[0]) / g.dx[0]);
+  return mesh.spec().lo[0] + (first + i - mesh.shape().ng[0] + 0.5) * g.dx[0];
+}
+
 // A cell of the composite solution: the state of the material whose levelset is largest.
 struct Sample {
   double x, p, u, rho;
-  int material;
+  double material;    // index; -1: void (a double, so a sample is six doubles to gather)
+  double sigma_xx;    // normal stress along the tube, tension positive (-p + S_xx)
 };
 
-std::vector<Sample> composite_line(GhostFluidSolver& solver, Mesh& mesh) {
+// gather: the patches are split over the ranks, so every rank's cells are gathered.
+std::vector<Sample> composite_line(GhostFluidSolver& solver, Mesh& mesh, bool gather) {
   const auto& s = mesh.shape();
   auto phi = Kokkos::create_mirror(solver.levelsets().phi());
   Kokkos::deep_copy(phi, solver.levelsets().phi());
@@ -81,22 +93,46 @@ std::vector<Sample> composite_line(GhostFluidSolver& solver, Mesh& mesh) {
       int m = 0;
       for (int c = 1; c < solver.count(); ++c)
         if (phi(p, c, 0, j, i) > phi(p, m, 0, j, i)) m = c;
+      const double x = cell_centre(mesh, p, i);
+      if (!(phi(p, m, 0, j, i) >= 0)) {
+        line.push_back({x, 0, 0, 0, -1, 0});
+        continue;
+      }
       Real q[max_flux_variables];
       for (int v = 0; v < solver.material(m).vars.nvar; ++v) q[v] = u[m](p, v, 0, j, i);
       const Primitive w = primitive_from_conserved(flux_model(solver.material(m)), q);
-      line.push_back({mesh.geometry(p).x0[0] + (i - s.ng[0] + 0.5) * mesh.geometry(p).dx[0], w.p, w.u[0], w.rho, m});
+      line.push_back({x, w.p, w.u[0], w.rho, double(m), -w.p + w.S[0]});
     }
-  std::sort(line.begin(), line.end(), [](const Sample& a, const Sample& b) { return a.x < b.x; });
-  return line;
+  // Every rank's cells, on every rank (plain doubles: the samples are six of them).
+  static_assert(sizeof(Sample) == 6 * sizeof(double), "Sample is gathered as six doubles");
+  int nranks = 1;
+  if (gather) MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  if (nranks == 1) {
+    std::sort(line.begin(), line.end(), [](const Sample& a, const Sample& b) { return a.x < b.x; });
+    return line;
+  }
+  const int mine = int(line.size() * 6);
+  std::vector<int> counts(nranks), offsets(nranks, 0);
+  MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  for (int r = 1; r < nranks; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  std::vector<Sample> all((offsets.back() + counts.back()) / 6);
+  MPI_Allgatherv(line.data(), mine, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  std::sort(all.begin(), all.end(), [](const Sample& a, const Sample& b) { return a.x < b.x; });
+  return all;
 }
 
 // A 1D problem on a 2D mesh one patch (6 cells) high and 8 patches long over [0, length]:
-// material 0 at x < split, material 1 beyond, each pack holding its far state everywhere.
+// material 0 at x < split, material 1 (or void, with one material) beyond, each pack holding
+// its far state everywhere except material 0's state `behind` at x < behind_x.
 struct Tube {
   std::vector<GhostFluidMaterial> materials;
   double length = 1, split = 0.7, t_end = 0;
   int cells = 400;
   BoundaryConditions bc;
+  std::vector<Real> behind;
+  double behind_x = -1;
+  bool distributed = true;  // patches split over MPI_COMM_WORLD's ranks; false: every rank holds all
+  int patches = 8;          // along x
 };
 
 struct TubeResult {
@@ -109,19 +145,26 @@ struct TubeResult {
 // Each material's mass per unit cross-section along the line: its density over its cells.
 void line_masses(const std::vector<Sample>& line, double dx, double* mass) {
   mass[0] = mass[1] = 0;
-  for (const auto& c : line) mass[c.material] += c.rho * dx;
+  for (const auto& c : line)
+    if (c.material >= 0) mass[int(c.material)] += c.rho * dx;
 }
 
 TubeResult run_tube(const Tube& tube) {
   MeshSpec spec;
   spec.dim = 2;
   spec.cells = {tube.cells, 6, 1};
-  spec.patch_cells = {tube.cells / 8, 6, 1};
+  spec.patch_cells = {tube.cells / tube.patches, 6, 1};
   spec.hi = {tube.length, 6 * tube.length / tube.cells, 1.0};
   spec.ghost_layers = gfm_ghost_layers;
-  int widest = 0;
-  for (const auto& m : tube.materials) widest = std::max(widest, m.model.vars.nvar);
-  Mesh mesh(spec, tube.bc, 0, 1, make_layout(2, 0, false));
+  VarLayout widest = tube.materials[0].model.vars;
+  for (const auto& m : tube.materials)
+    if (m.model.vars.nvar > widest.nvar) widest = m.model.vars;
+  int rank = 0, nranks = 1;
+  if (tube.distributed) {
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  }
+  Mesh mesh(spec, tube.bc, rank, nranks, widest);
   GhostFluidSettings settings;
   settings.cfl = 0.5;
   settings.levelset.band_cells = 8;
@@ -132,35 +175,38 @@ TubeResult run_tube(const Tube& tube) {
   for (int p = 0; p < mesh.num_local(); ++p)
     for (int j = 0; j < s.total(1); ++j)
       for (int i = 0; i < s.total(0); ++i) {
-        const double x = mesh.geometry(p).x0[0] + (i - s.ng[0] + 0.5) * mesh.geometry(p).dx[0];
+        const double x = cell_centre(mesh, p, i);
         phi(p, 0, 0, j, i) = std::clamp(tube.split - x, -band, band);
-        phi(p, 1, 0, j, i) = std::clamp(x - tube.split, -band, band);
+        if (solver.count() > 1) phi(p, 1, 0, j, i) = std::clamp(x - tube.split, -band, band);
       }
   Kokkos::deep_copy(solver.levelsets().phi(), phi);
-  for (int m = 0; m < 2; ++m) {
+  for (int m = 0; m < solver.count(); ++m) {
     auto u = Kokkos::create_mirror(solver.conserved(m));
     const auto& far = tube.materials[m].far_state;
     for (int p = 0; p < mesh.num_local(); ++p)
       for (int v = 0; v < int(far.size()); ++v)
         for (int j = 0; j < s.total(1); ++j)
-          for (int i = 0; i < s.total(0); ++i) u(p, v, 0, j, i) = far[v];
+          for (int i = 0; i < s.total(0); ++i) {
+            const double x = cell_centre(mesh, p, i);
+            u(p, v, 0, j, i) = m == 0 && x < tube.behind_x ? tube.behind[v] : far[v];
+          }
     Kokkos::deep_copy(solver.conserved(m), u);
   }
   solver.fill_ghosts();
   TubeResult r;
   const double dx = tube.length / tube.cells;
-  line_masses(composite_line(solver, mesh), dx, r.mass_before);
+  line_masses(composite_line(solver, mesh, tube.distributed), dx, r.mass_before);
   double t = 0;
   while (t < tube.t_end) {
     const double dt = std::min(solver.stable_dt(), tube.t_end - t);
     solver.step(dt);
     t += dt;
   }
-  r.line = composite_line(solver, mesh);
+  r.line = composite_line(solver, mesh, tube.distributed);
   line_masses(r.line, dx, r.mass_after);
   r.steps = solver.steps();
   for (size_t n = 1; n < r.line.size(); ++n)
-    if (r.line[n - 1].material == 0 && r.line[n].material == 1) r.interface_x = 0.5 * (r.line[n - 1].x + r.line[n].x);
+    if (r.line[n - 1].material == 0 && r.line[n].material != 0) r.interface_x = 0.5 * (r.line[n - 1].x + r.line[n].x);
   return r;
 }
 
@@ -283,19 +329,14 @@ class PlanarBinderToHmx : public ::testing::TestWithParam<ImpedanceCase> {};
 // p2 and u2, sampled away from the smeared shocks and the interface.
 TEST_P(PlanarBinderToHmx, TransmittedAndReflectedStatesMatchTheImpedanceMatch) {
   const double up = GetParam().up;
-  EosParams estane;
-  estane.kind = EosKind::us_up;
-  estane.rho0 = 1190;
-  estane.c0 = 1750;
-  estane.s = 2.2;
-  estane.gamma0 = 1.0;
+  const EosParams estane = testing_helpers::us_up_eos(1190, 1750, 2.2, 1.0);  // SPEC §2.2
   EosParams hmx;
   hmx.kind = EosKind::birch_murnaghan;
   const MaterialModel binder = fluid_model(estane), crystal = fluid_model(hmx);
   Tube tube;
   tube.length = 1e-3;
   tube.split = 0.3e-3;
-  tube.cells = 400;
+  tube.cells = 200;
   tube.materials = {{binder, at_rest(binder, estane.rho0, 0)}, {crystal, at_rest(crystal, hmx.rho0, 0)}};
   tube.bc.kind[0] = BoundaryKind::piston;
   tube.bc.piston_speed[0] = up;
@@ -363,3 +404,171 @@ TEST_P(PlanarBinderToHmx, TransmittedAndReflectedStatesMatchTheImpedanceMatch) {
 
 INSTANTIATE_TEST_SUITE_P(Pistons, PlanarBinderToHmx, ::testing::Values(ImpedanceCase{1500}, ImpedanceCase{2500}),
                          [](const auto& info) { return "Up" + std::to_string(int(info.param.up)); });
+
+namespace {
+// HMX, elastic (G 10 GPa; yield 260 MPa, far above these waves) with its Birch-Murnaghan EOS,
+// and the conserved state behind a right-running elastic wave of particle velocity up into it
+// at rest: from linear elasticity in uniaxial strain (compression delta = up / c_L),
+//   rho = rho0 (1 + delta), p = K delta, S_xx = -4 G delta / 3, S_yy = S_zz = 2 G delta / 3,
+// so sigma_xx = -(K + 4G/3) delta = -Z up with Z = rho0 c_L and c_L^2 = K/rho0 + 4G/(3 rho0).
+struct ElasticHmx {
+  MaterialModel model = testing_helpers::hmx_elastic_plastic();
+  double rho0 = 1900, e0 = 0, K = 0, G = 10e9, c_L = 0, Z = 0;
+  ElasticHmx() {
+    FlowState rest;
+    rest.rho = rho0;
+    rest.p = 0;
+    e0 = initial_specific_energy(model, rest);
+    K = rho0 * eos_sound_speed_sq(model.eos, rho0, e0);
+    c_L = std::sqrt((K + 4 * G / 3) / rho0);
+    Z = rho0 * c_L;
+  }
+  std::vector<Real> at_rest() const {
+    std::vector<Real> q(model.vars.nvar, 0.0);
+    q[cons::density] = rho0;
+    q[cons::energy] = rho0 * e0;
+    return q;
+  }
+  std::vector<Real> behind_wave(double up) const {
+    const double delta = up / c_L, rho = rho0 * (1 + delta), p = K * delta;
+    const EosForm f = eos_form(model.eos, rho);
+    const double e = (p - f.curve.a) / f.curve.b;
+    std::vector<Real> q(model.vars.nvar, 0.0);
+    q[cons::density] = rho;
+    q[cons::mom_x] = rho * up;
+    q[cons::energy] = rho * e + 0.5 * rho * up * up;
+    const double s_xx = -4 * G * delta / 3, s_side = 2 * G * delta / 3;
+    q[model.vars.stress(0, 0)] = rho * s_xx;
+    q[model.vars.stress(0, 1)] = rho * s_side;
+    q[model.vars.stress(0, 2)] = rho * s_side;
+    return q;
+  }
+};
+
+// Means of sigma_xx and u over material m's cells with x in (a, b).
+struct Plateau {
+  double sigma = 0, u = 0, n = 0;
+};
+Plateau plateau(const TubeResult& r, int m, double a, double b) {
+  Plateau out;
+  for (const auto& c : r.line)
+    if (c.material == m && c.x > a && c.x < b) {
+      out.sigma += c.sigma_xx;
+      out.u += c.u;
+      out.n += 1;
+    }
+  if (out.n > 0) {
+    out.sigma /= out.n;
+    out.u /= out.n;
+  }
+  return out;
+}
+
+// A tube of 1 mm, 200 cells, with HMX at x < 0.5 mm and the wave of 1 m/s behind x = 0.2 mm.
+Tube elastic_wave_tube(const ElasticHmx& hmx, double up) {
+  Tube tube;
+  tube.length = 1e-3;
+  tube.split = 0.5e-3;
+  tube.behind_x = 0.2e-3;
+  tube.cells = 200;
+  tube.behind = hmx.behind_wave(up);
+  tube.materials = {{hmx.model, hmx.at_rest()}};
+  return tube;
+}
+}  // namespace
+
+// Issue 9: an elastic wave (up = 1 m/s, sigma_i = -Z_a up) in HMX crosses its bonded interface
+// with Estane. The acoustic coefficients: reflected amplitude R sigma_i and transmitted T
+// sigma_i with R = (Z_b - Z_a) / (Z_a + Z_b), T = 2 Z_b / (Z_a + Z_b), both within 1 % (the
+// issue's bound). Estane is taken without strength: its Maxwell branches would relax and
+// attenuate the wave, which the coefficients do not describe; Z_b = rho0 c0 then. The solid
+// side makes this the acoustic interface solve with Z_a = rho c_L (gfm/interface_riemann.hpp).
+TEST(GhostFluid, ElasticWaveAcrossHmxEstane) {
+  const ElasticHmx hmx;
+  const EosParams estane = testing_helpers::us_up_eos(1190, 1750, 2.2, 1.0);  // SPEC §2.2
+  const MaterialModel binder = fluid_model(estane);
+  const std::vector<Real> binder_rest = at_rest(binder, estane.rho0, 0);
+  const double zb = estane.rho0 * std::sqrt(eos_sound_speed_sq(estane, estane.rho0, binder_rest[cons::energy] / estane.rho0));
+  const double up = 1, sigma_i = -hmx.Z * up;
+  const double R = (zb - hmx.Z) / (hmx.Z + zb), T = 2 * zb / (hmx.Z + zb);
+  Tube tube = elastic_wave_tube(hmx, up);
+  tube.materials.push_back({binder, binder_rest});
+  const double arrival = (tube.split - tube.behind_x) / hmx.c_L, after = 0.15e-3 / estane.c0;
+  tube.t_end = arrival + after;
+  const TubeResult r = run_tube(tube);
+  const double dx = tube.length / tube.cells;
+  const double reflected_front = tube.split - hmx.c_L * after, transmitted_front = tube.split + estane.c0 * after;
+  const Plateau a = plateau(r, 0, reflected_front + 10 * dx, r.interface_x - 10 * dx);
+  const Plateau b = plateau(r, 1, r.interface_x + 10 * dx, transmitted_front - 10 * dx);
+  ASSERT_GT(a.n, 5);
+  ASSERT_GT(b.n, 5);
+  std::printf("elastic wave HMX -> Estane: Z_a %.4e Z_b %.4e, R %.4f T %.4f; measured reflected %.4f transmitted %.4f "
+              "(of sigma_i %.4e Pa); velocities %.4f / %.4f m/s (exact %.4f)\n",
+              hmx.Z, zb, R, T, (a.sigma - sigma_i) / sigma_i, b.sigma / sigma_i, sigma_i, a.u, b.u, up * (1 - R));
+  EXPECT_LT(std::fabs((a.sigma - sigma_i) / (R * sigma_i) - 1), 0.01);
+  EXPECT_LT(std::fabs(b.sigma / (T * sigma_i) - 1), 0.01);
+}
+
+// Issue 9: the same wave reaching an HMX-void surface. Behind the reflected release the
+// surface moves at 2 up (within 1 %, the issue's bound) and the normal traction is zero
+// (|sigma_xx| below 1 % of the incident |sigma_i|).
+TEST(GhostFluid, FreeSurfaceDoublesTheParticleVelocity) {
+  const ElasticHmx hmx;
+  const double up = 1, sigma_i = -hmx.Z * up;
+  Tube tube = elastic_wave_tube(hmx, up);
+  const double arrival = (tube.split - tube.behind_x) / hmx.c_L, after = 0.15e-3 / hmx.c_L;
+  tube.t_end = arrival + after;
+  const TubeResult r = run_tube(tube);
+  const double dx = tube.length / tube.cells;
+  const Plateau a = plateau(r, 0, tube.split - hmx.c_L * after + 10 * dx, r.interface_x - 3 * dx);
+  ASSERT_GT(a.n, 5);
+  std::printf("free surface: velocity %.5f m/s (2 up = %.1f), sigma_xx %.4e Pa (incident %.4e)\n", a.u, 2 * up, a.sigma,
+              sigma_i);
+  EXPECT_LT(std::fabs(a.u / (2 * up) - 1), 0.01);
+  EXPECT_LT(std::fabs(a.sigma), 0.01 * std::fabs(sigma_i));
+}
+
+namespace {
+// Whether two lines hold the same cells with bit-for-bit equal values.
+bool identical(const std::vector<Sample>& a, const std::vector<Sample>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t n = 0; n < a.size(); ++n)
+    if (a[n].x != b[n].x || a[n].p != b[n].p || a[n].u != b[n].u || a[n].rho != b[n].rho ||
+        a[n].material != b[n].material || a[n].sigma_xx != b[n].sigma_xx) {
+      std::printf("first difference at x = %.6e: p %.17e / %.17e, u %.17e / %.17e, rho %.17e / %.17e\n", a[n].x, a[n].p, b[n].p, a[n].u, b[n].u, a[n].rho,
+                  b[n].rho);
+      return false;
+    }
+  return true;
+}
+}  // namespace
+
+// Issue 9, "Invariance": the same two-material runs with the patches split over the ranks of
+// the run (1 here; 2 under mpi2.physics_tests), held whole by every rank, and cut into 4
+// patches instead of 8 give bit-for-bit the same cells. Kernels are pointwise, probes read the
+// same cells whichever patch holds them, and the time step is a max: nothing depends on the
+// partition. Two cases: the gas-water tube (exact Riemann solves, shortened to 60 us) and the
+// elastic wave onto Estane (the acoustic path of a solid, shortened to half its run).
+TEST(GhostFluid, RankAndPatchCountsDoNotChangeTheResult) {
+  const Gas water{1000, 1e9, 4.4, 6e8}, air{50, 1e5, 1.4, 0};
+  Tube gas;
+  gas.t_end = 6e-5;
+  gas.materials = {{gas_model(water), at_rest(gas_model(water), water.rho, water.p)},
+                   {gas_model(air), at_rest(gas_model(air), air.rho, air.p)}};
+  const ElasticHmx hmx;
+  const EosParams estane = testing_helpers::us_up_eos(1190, 1750, 2.2, 1.0);
+  Tube wave = elastic_wave_tube(hmx, 1);
+  wave.materials.push_back({fluid_model(estane), at_rest(fluid_model(estane), estane.rho0, 0)});
+  wave.t_end = (wave.split - wave.behind_x) / hmx.c_L + 0.075e-3 / estane.c0;
+  for (const Tube& base : {gas, wave}) {
+    const TubeResult split = run_tube(base);
+    Tube whole = base;
+    whole.distributed = false;
+    Tube fewer = whole;
+    fewer.patches = 4;
+    const TubeResult one = run_tube(whole), four = run_tube(fewer);
+    EXPECT_EQ(split.steps, one.steps);
+    EXPECT_TRUE(identical(split.line, one.line)) << "the run split over the ranks differs from one rank's";
+    EXPECT_TRUE(identical(four.line, one.line)) << "4 patches differ from 8";
+  }
+}

@@ -78,16 +78,16 @@ void extend_ghost_states(const PatchShape& shape, const RealView2& dx, const Pac
     }
     if (!(norm2 > 0)) return write_far();
     const Real inv_norm = 1.0 / math::sqrt(norm2);
-    const Real cell[3] = {Real(i), Real(j), Real(k)};
-    Real pos_a[3], pos_b[3];
+    const int cell[3] = {i, j, k};
+    Real pos_a[3], pos_b[3];  // probe offsets from the cell, in cells
     for (int d = 0; d < 3; ++d) {
       n[d] *= inv_norm;
       const Real h = d < dim ? dx(p, d) : 1;
-      pos_a[d] = cell[d] + (-level + delta) * n[d] / h;
-      pos_b[d] = cell[d] + (-level - delta) * n[d] / h;
+      pos_a[d] = (-level + delta) * n[d] / h;
+      pos_b[d] = (-level - delta) * n[d] / h;
     }
     Real q[max_flux_variables];
-    if (!interpolate_inside(um, phi, m, p, dim, pos_a, 0, nvar, q)) return write_far();
+    if (!interpolate_inside(um, phi, m, p, dim, cell, pos_a, 0, nvar, q)) return write_far();
     // N = -n points from m to the other side.
     const Real N[3] = {-n[0], -n[1], -n[2]};
     const ProbeSide a = probe_side(fm, q, N);
@@ -97,7 +97,7 @@ void extend_ghost_states(const PatchShape& shape, const RealView2& dx, const Pac
     for (int c = 0; c < mats.count; ++c) {
       if (c == m) continue;
       Real level_c;
-      interpolate_inside(phi, phi, -1, p, dim, pos_b, c, 1, &level_c);
+      interpolate_inside(phi, phi, -1, p, dim, cell, pos_b, c, 1, &level_c);
       if (level_c > largest) {
         largest = level_c;
         other = c;
@@ -112,7 +112,7 @@ void extend_ghost_states(const PatchShape& shape, const RealView2& dx, const Pac
     if (other >= 0) {
       Real qb[max_flux_variables];
       const FluxModel fb = mats.model[other];
-      if (interpolate_inside(mats.u[other], phi, other, p, dim, pos_b, 0, fb.vars.nvar, qb)) {
+      if (interpolate_inside(mats.u[other], phi, other, p, dim, cell, pos_b, 0, fb.vars.nvar, qb)) {
         const ProbeSide b = probe_side(fb, qb, N);
         if (usable(b.w)) {
           // A weak jump (relative pressure and velocity differences below 1e-3 of the

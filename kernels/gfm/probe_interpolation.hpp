@@ -1,35 +1,40 @@
-// Multilinear interpolation of a pack at a point given in fractional cell indices of one patch
-// (cell centres at integer indices, ghosts included): the probe states of the ghost-fluid
-// method. The point is clamped to the pack's cells, so a probe can never read outside it.
-// Only the corners inside one material (its levelset >= 0) take part, their weights
-// renormalised: a probe never reads a ghost value, so the extension of one material neither
-// races with its own writes nor depends on the order in which materials are extended.
+// Multilinear interpolation of a pack at a point a given offset (in cells) from a cell of one
+// patch: the probe states of the ghost-fluid method. The stencil is clamped to the pack's
+// cells, so a probe can never read outside it. Only the corners inside one material (its
+// levelset >= 0) take part, their weights renormalised: a probe never reads a ghost value, so
+// the extension of one material neither races with its own writes nor depends on the order in
+// which materials are extended.
 #pragma once
 #include "core/patch_shape.hpp"
 
 namespace pbxshock {
 
-// out[v - v0] for v in [v0, v0 + count) at position pos[0..2] (i, j, k) of patch p, from the
-// corners where phi(p, inside, ...) >= 0 (every corner when inside < 0); directions at or beyond dim are not interpolated
-// (pos there is the cell's own index). Returns false (out zero) when no corner is inside.
+// out[v - v0] for v in [v0, v0 + count) at the point offset[0..2] cells (i, j, k) away from
+// cell[0..2] of patch p, from the corners where phi(p, inside, ...) >= 0 (every corner when
+// inside < 0); directions at or beyond dim are not interpolated. The weights come from the
+// offset alone, never from the cell's index within its patch, so the result is the same
+// however the mesh is cut into patches. Returns false (out zero) when no corner is inside.
 KOKKOS_INLINE_FUNCTION bool interpolate_inside(const Pack5& u, const Pack5& phi, int inside, int p, int dim,
-                                               const Real* pos, int v0, int count, Real* out) {
+                                               const int* cell, const Real* offset, int v0, int count, Real* out) {
   int base[3];
   Real w[3];
   const int extent[3] = {int(u.extent(4)), int(u.extent(3)), int(u.extent(2))};
   for (int d = 0; d < 3; ++d) {
-    if (d >= dim) {
-      base[d] = int(pos[d]);
+    base[d] = cell[d];
+    w[d] = 0;
+    if (d >= dim) continue;
+    const Real whole = math::floor(offset[d]);
+    base[d] += int(whole);
+    w[d] = offset[d] - whole;
+    // Clamped to the pack (the caller's ghost layers make this a guard, not a case).
+    if (base[d] < 0) {
+      base[d] = 0;
       w[d] = 0;
-      continue;
     }
-    Real x = pos[d];
-    if (x < 0) x = 0;
-    if (x > extent[d] - 1) x = extent[d] - 1;
-    int b = int(math::floor(x));
-    if (b > extent[d] - 2) b = extent[d] - 2;
-    base[d] = b;
-    w[d] = x - b;
+    if (base[d] > extent[d] - 2) {
+      base[d] = extent[d] - 2;
+      w[d] = 1;
+    }
   }
   for (int v = 0; v < count; ++v) out[v] = 0;
   Real total = 0;
