@@ -572,3 +572,29 @@ TEST(GhostFluid, RankAndPatchCountsDoNotChangeTheResult) {
     EXPECT_TRUE(identical(four.line, one.line)) << "4 patches differ from 8";
   }
 }
+
+// What the solver cannot handle, it refuses at construction with a message: too few ghost
+// layers, cells that are not square (the ghost band is measured in one spacing), a far state
+// outside the EOS's domain (it fills cells every kernel reads).
+TEST(GhostFluid, SolverRefusesWhatItCannotHandle) {
+  const Gas air{1, 1e5, 1.4, 0};
+  const MaterialModel m = gas_model(air);
+  auto build = [&](int ghost_layers, double height, const std::vector<Real>& far) {
+    MeshSpec spec;
+    spec.cells = {48, 6, 1};
+    spec.patch_cells = {6, 6, 1};
+    spec.hi = {48e-3, height, 1};
+    spec.ghost_layers = ghost_layers;
+    Mesh mesh(spec, BoundaryConditions(), 0, 1, m.vars);
+    GhostFluidSettings settings;
+    settings.levelset.band_cells = 8;
+    GhostFluidSolver solver(mesh, {{m, far}}, SchemeParams(), settings);
+  };
+  const std::vector<Real> good = at_rest(m, air.rho, air.p);
+  std::vector<Real> negative = good;
+  negative[cons::density] = -1;
+  EXPECT_NO_THROW(build(gfm_ghost_layers, 6e-3, good));
+  EXPECT_THROW(build(3, 6e-3, good), std::invalid_argument);
+  EXPECT_THROW(build(gfm_ghost_layers, 12e-3, good), std::invalid_argument);
+  EXPECT_THROW(build(gfm_ghost_layers, 6e-3, negative), std::invalid_argument);
+}

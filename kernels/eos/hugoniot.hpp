@@ -14,8 +14,9 @@ namespace pbxshock {
 // The first root of residual(eta) going up from weak compression, in (0, 1): bracketed by
 // growing eta by 1.25 (closing in on 1 by halves once a step of 1.25 would pass it: a strong
 // ideal-gas shock sits just below the limit compression 2/(gamma+1)), then refined by the
-// Illinois variant of regula falsi to a bracket of 1e-15 of eta. residual(eta) must be
-// negative at weak compression. The growth starts from 1e-9 (about 90 evaluations to the
+// Illinois variant of regula falsi (with a bisection step where it stalls) to a bracket of
+// 1e-15 of eta. residual(eta) must be negative at weak compression and change sign once below
+// the limit (true of the EOS here). The growth starts from 1e-9 (about 90 evaluations to the
 // top), or from guess / 8 when a guess is given and the residual is still negative there (the
 // interface Riemann problem gives the acoustic compression, and its many calls then cost
 // about 10 bracket evaluations each instead of 60 or more). Returns false when no sign change
@@ -27,8 +28,9 @@ KOKKOS_INLINE_FUNCTION bool first_compression_root(const Residual& residual, Rea
   if (guess / 8 > hi && guess < 1) {
     const Real start = guess / 8, f_start = residual(start);
     if (f_start < 0) {
-      hi = start;
+      lo = start;
       f_lo = f_start;
+      hi = start * 1.25;
     }
   }
   while (!((f_hi = residual(hi)) > 0)) {
@@ -48,9 +50,15 @@ KOKKOS_INLINE_FUNCTION bool first_compression_root(const Residual& residual, Rea
     return true;
   }
   int side = 0;
+  Real width = hi - lo;  // the bracket three iterations ago
   for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
     Real mid = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
-    if (!(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
+    // Very uneven end values (near a limit compression) can hold Illinois back: a bisection
+    // whenever three iterations have not halved the bracket keeps it at least as fast as
+    // bisection alone.
+    const bool slow = it % 3 == 2 && hi - lo > 0.5 * width;
+    if (it % 3 == 2) width = hi - lo;
+    if (slow || !(mid > lo && mid < hi)) mid = 0.5 * (lo + hi);
     const Real f = residual(mid);
     if (f > 0) {
       hi = mid;

@@ -9,16 +9,18 @@
 // u* = (u_a + u_b)/2 + (f_b(p*) - f_a(p*))/2. Each wave function f_K is the velocity jump
 // across side K's wave:
 //   shock (p* > p_K): the Rankine-Hugoniot state at p* (Zel'dovich & Raizer ch. I §15):
-//     e* = e_K + (p* + p_K)(1/rho_K - 1/rho*)/2 and p(rho*, e*) = p*, a root in rho* found by
-//     bisection; then f_K = sqrt((p* - p_K)(1/rho_K - 1/rho*));
+//     e* = e_K + (p* + p_K)(1/rho_K - 1/rho*)/2 and p(rho*, e*) = p*, a root in rho*
+//     (eos/hugoniot.hpp's first_compression_root, started from the acoustic compression);
+//     then f_K = sqrt((p* - p_K)(1/rho_K - 1/rho*));
 //   rarefaction (p* < p_K): the Riemann invariant along the isentrope,
 //     f_K = -integral from p* to p_K of dp / (rho c), with drho/dp = 1/c^2, de/dp = p/(rho c)^2,
-//     integrated by classical RK4 (rarefaction_steps steps, graded toward p*).
+//     integrated by classical RK4 (up to rarefaction_steps steps, fewer for a weak wave,
+//     graded toward p*).
 // f is increasing in p*; the root is bracketed and found by the Illinois variant of regula
 // falsi. Where even the strongest rarefaction the EOS allows (c^2 -> 0) leaves the two sides
 // moving apart, they separate: `vacuum` is set (cavitation; for the ghost-fluid method, two
-// free surfaces). Cost: tens of EOS evaluations per wave-function call and ~20 calls; meant
-// for interface cells and tests, not for every cell.
+// free surfaces). Cost: tens to hundreds of EOS evaluations per wave-function call and ~20
+// calls; meant for interface cells and tests, not for every cell.
 #pragma once
 #include "eos/eos.hpp"
 #include "eos/hugoniot.hpp"
@@ -89,10 +91,10 @@ KOKKOS_INLINE_FUNCTION Real wave_function(const EosParams& eos, Real rho, Real e
     de = dp_dt * pp / (rr * rr * c2);
     df = dp_dt / (rr * math::sqrt(c2));
   };
-  // A weak rarefaction (drop below rho c^2) varies its integrand less, so RK4's error at a
-  // given step count falls like its strength^4: 128 (strength / rho c^2)^(1/4) steps, at
-  // least 8, keep the strong cases' accuracy at a fraction of the cost (the ghost-fluid method
-  // calls this for every ghost cell, mostly with weak waves).
+  // A weak rarefaction, of strength s = drop / (rho c^2) < 1, varies its integrand less: with
+  // h = 1/steps, RK4's error relative to f is about s h^4, so 128 s^(1/4) steps (at least 8)
+  // hold the relative error of the strong case at a fraction of the cost (the ghost-fluid
+  // method calls this for every ghost cell, mostly with weak waves).
   const Real c2k = eos_sound_speed_sq(eos, rho, e);
   const Real strength = c2k > 0 ? drop / (rho * c2k) : 1;
   int steps = rarefaction_steps;

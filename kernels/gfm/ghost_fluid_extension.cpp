@@ -68,7 +68,7 @@ void extend_ghost_states(const PatchShape& shape, const RealView2& dx, const Pac
     auto write_far = [&]() {
       for (int v = 0; v < nvar; ++v) um(p, v, k, j, i) = mats.far_state(m, v);
     };
-    if (level < -depth) return write_far();
+    if (!(level >= -depth)) return write_far();  // deeper, or NaN
     // Unit normal into m by central differences of phi_m.
     Real n[3] = {0, 0, 0}, norm2 = 0;
     for (int d = 0; d < dim; ++d) {
@@ -124,10 +124,14 @@ void extend_ghost_states(const PatchShape& shape, const RealView2& dx, const Pac
           if (fm.vars.n_branches == 0 && fb.vars.n_branches == 0 && !weak) {
             const RiemannStar s = exact_interface_riemann(fm.eos, RiemannSide{a.w.rho, a.w.e, a.un}, fb.eos,
                                                           RiemannSide{b.w.rho, b.w.e, b.un});
-            // Sides that separate (cavitation) are two free surfaces: the release above.
+            // Sides that separate (cavitation) are two free surfaces: the release above. A
+            // solve that did not converge falls back to the acoustic contact.
             if (s.converged && !s.vacuum) {
               star = InterfaceState{s.u, -s.p};
               rho = s.rho_a;
+            } else if (!s.vacuum) {
+              star = acoustic_contact(InterfaceSide{a.un, a.sigma_nn, impedance_a},
+                                      InterfaceSide{b.un, b.sigma_nn, b.w.rho * math::sqrt(b.w.c2)});
             }
           } else {
             star = acoustic_contact(InterfaceSide{a.un, a.sigma_nn, impedance_a},

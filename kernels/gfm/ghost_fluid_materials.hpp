@@ -8,6 +8,9 @@
 namespace pbxshock {
 
 constexpr int max_materials = 4;
+// The levelset pack has one component per material; below cons::count components the ghost
+// fill treats it as scalar fields (no momentum flips at walls, no piston velocity).
+static_assert(max_materials < cons::count, "a levelset pack must stay narrower than a material state");
 
 struct GhostFluidMaterials {
   int count = 0;

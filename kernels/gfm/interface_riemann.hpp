@@ -9,7 +9,8 @@
 // particle velocity at a free surface). Frictionless contact: these normal values are
 // continuous; the shear traction is zero and the tangential velocity may jump, which the
 // ghost states carry, not this function. A bonded interface separates where sigma* exceeds
-// its cohesive strength. Not yet used by a run: the ghost-fluid coupling is still to come.
+// its cohesive strength. Used by the ghost-fluid extension (gfm/ghost_fluid_extension.hpp)
+// wherever a solid is on either side, and against void; debonding is not used yet.
 #pragma once
 #include "core/types.hpp"
 

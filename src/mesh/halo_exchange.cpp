@@ -9,9 +9,21 @@
 
 namespace pbxshock {
 
-void exchange_halos(HaloPlan& plan, const Pack5& u) { exchange_halos(plan, u, plan.map.vars); }
+void exchange_halos(HaloPlan& plan, const Pack5& u) {
+  // A pack narrower than the plan's layout has no stress slots of its own to flip.
+  VarLayout vars = plan.map.vars;
+  if (int(u.extent(1)) != vars.nvar) {
+    vars = VarLayout();
+    vars.nvar = int(u.extent(1));
+  }
+  exchange_halos(plan, u, vars);
+}
 
 void exchange_halos(HaloPlan& plan, const Pack5& u, const VarLayout& vars) {
+  // The layout's stress slots are flipped at walls: it must be the pack's own.
+  if (int(u.extent(1)) >= cons::count && vars.nvar != int(u.extent(1)))
+    throw std::logic_error("exchange_halos: a pack of " + std::to_string(u.extent(1)) + " variables with a layout of " +
+                           std::to_string(vars.nvar));
   // The plan's buffers hold vars.nvar values per cell: a pack with more would overrun them.
   if (int(u.extent(1)) > plan.map.vars.nvar)
     throw std::logic_error("exchange_halos: a pack of " + std::to_string(u.extent(1)) +

@@ -42,10 +42,24 @@ GhostFluidSolver::GhostFluidSolver(Mesh& mesh, const std::vector<GhostFluidMater
     device_.model[m] = flux_model(mat.model);
     device_.u[m] = solvers_.back()->conserved();
     for (int v = 0; v < mat.model.vars.nvar; ++v) far(m, v) = mat.far_state[v];
+    // The far state fills cells the flux, the CFL and the levelset velocity read: admissible.
+    const Primitive w = primitive_from_conserved(flux_model(mat.model), mat.far_state.data());
+    if (!admissible(w, mat.far_state[cons::energy]))
+      throw std::invalid_argument("GhostFluidSolver: material " + std::to_string(m) +
+                                  "'s far state is outside its EOS's domain");
   }
   Kokkos::deep_copy(device_.far_state, far);
-  double h = 1e300;
-  for (int d = 0; d < s.dim; ++d) h = std::min(h, (mesh.spec().hi[d] - mesh.spec().lo[d]) / double(mesh.spec().cells[d]));
+  // One spacing: the ghost band and probes are measured in it, and a band of 3.5 of the smaller
+  // spacing would leave ENO3 stencils along a coarser direction reading far states.
+  double h = 1e300, h_max = 0;
+  for (int d = 0; d < s.dim; ++d) {
+    const double spacing = (mesh.spec().hi[d] - mesh.spec().lo[d]) / double(mesh.spec().cells[d]);
+    h = std::min(h, spacing);
+    h_max = std::max(h_max, spacing);
+  }
+  if (h_max > h * (1 + 1e-12))
+    throw std::invalid_argument("GhostFluidSolver: cells must be square (cubes in 3D): spacings from " +
+                                std::to_string(h) + " to " + std::to_string(h_max) + " m");
   band_.depth = (eno3_ghosts + 0.5) * h;
   band_.probe_distance = 1.5 * h;
   if (levelsets_.band() < band_.depth + band_.probe_distance)

@@ -5,11 +5,11 @@
 // (gfm/ghost_fluid_extension.hpp). After each step the levelsets are held apart (non-
 // penetration) and, every reinit_interval steps, reinitialized to signed distances.
 //
-// What this version does not do yet (issue 9): the Riemann problem ignores strength (sigma_nn
-// is -p) and uses the exact fluid solver everywhere; bonded/unbonded interfaces, debonding and
-// contact on closure are not modelled (every material-material interface is a frictionless
-// contact, every material-void one a free surface); decks, outputs and checkpoints do not know
-// it. Tested by unit_tests/test_ghost_fluid.cpp.
+// What this version does not do yet (issue 9): bonded/unbonded interfaces, debonding and
+// contact on closure (every material-material interface is a frictionless contact, every
+// material-void one a free surface); chemistry is not masked to real cells; the levelset band
+// beyond the ghost band moves with the far state's velocity (keep the far state at rest);
+// decks, outputs and checkpoints do not know it. Tested by unit_tests/test_ghost_fluid.cpp.
 #pragma once
 #include <memory>
 #include <vector>
@@ -22,8 +22,9 @@ namespace pbxshock {
 
 struct GhostFluidMaterial {
   MaterialModel model;
-  // The conserved state (in the model's layout) its cells far outside it hold: any admissible
-  // state, never read by a real cell's flux.
+  // The conserved state (in the model's layout) its cells far outside it hold: an admissible
+  // state at rest (the outer levelset band moves with its velocity), never read by a real
+  // cell's flux.
   std::vector<Real> far_state;
 };
 
