@@ -76,6 +76,10 @@ message(STATUS "pbxshock: ${PBX_BACKEND} flavour, Kokkos config ${PBX_KOKKOS_CON
 file(GLOB PBX_KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/kernels/*/*.cpp)
 file(GLOB PBX_HOST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*.cpp)
 
+# Where the executable finds the plotting scripts it runs for Output/plots (io/run_plots.cpp).
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/io/run_plots.cpp PROPERTIES
+  COMPILE_DEFINITIONS "PBX_SCRIPTS_DIR=\"${PROJECT_SOURCE_DIR}/scripts\"")
+
 function(pbx_add_library name)
   add_library(${name} STATIC ${PBX_KERNEL_SOURCES} ${PBX_HOST_SOURCES})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/kernels ${PROJECT_SOURCE_DIR}/src)

@@ -55,6 +55,14 @@ endfunction()
 # conduction, chemistry, a reflecting wall that flips shear stresses).
 pbx_add_cross_checks("" decks/compare_2d.xml.in checkpoint_000060.h5)
 pbx_add_cross_checks(hmx_ decks/compare_hmx_2d.xml.in checkpoint_000040.h5)
+# HMX, Estane and void on one mesh: the ghost-fluid path (every pack and levelset compared).
+pbx_add_cross_checks(three_phase_ decks/compare_three_phase_2d.xml.in checkpoint_000040.h5)
+# The end-of-run plots of a three-phase run (Output/plots runs this script): two dumps times
+# three maps (interfaces drawn) and the history plot, each a PNG that exists and is not empty.
+add_test(NAME plots.three_phase_run COMMAND bash -c
+  "out=$(/usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/plot_run.py ${CMAKE_CURRENT_BINARY_DIR}/cross_three_phase_reference --maps pressure,speed,schlieren) || exit 1; echo \"$out\"; n=0; for f in $out; do [ -s \"$f\" ] && n=$((n+1)); done; [ $n -eq 7 ]")
+set_tests_properties(plots.three_phase_run PROPERTIES FIXTURES_REQUIRED cross_three_phase_reference TIMEOUT 120
+                     ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 # A bad deck on 2 ranks: exit code 2, the message once, no hang.
 string(REPLACE ";" " " PBX_MPI_FLAGS_TEXT "${PBX_MPI_FLAGS}")
 add_test(NAME mpi2.bad_deck_exits_2 COMMAND bash -c
@@ -65,7 +73,7 @@ add_test(NAME mpi2.too_few_patches_exits_2 COMMAND bash -c
 set_tests_properties(mpi2.too_few_patches_exits_2 PROPERTIES TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1" PROCESSORS 2)
 # The physics tests again on 2 ranks: patches split across ranks, halos over MPI.
 add_test(NAME mpi2.physics_tests COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock_tests>
-         --gtest_filter=Conservation.*:Restart.*:GhostFluid.RankAndPatch*:IsentropicVortex.*:ShockTube.*:Boundaries.*:EulerFlux.Uniform*:Outputs.*:Materials/Hugoniot.*Up1500:ElasticPlastic.PistonMatchesExactPack:Tarver.*Solver:Conduction.*)
+         --gtest_filter=Conservation.*:Restart.*:GhostFluid.RankAndPatch*:MultiMaterialRun.*:IsentropicVortex.*:ShockTube.*:Boundaries.*:EulerFlux.Uniform*:Outputs.*:Materials/Hugoniot.*Up1500:ElasticPlastic.PistonMatchesExactPack:Tarver.*Solver:Conduction.*)
 set_tests_properties(mpi2.physics_tests PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false" PROCESSORS 2)
 # ParaView opens the XDMF sidecars (only where Debian's python3-paraview is installed; it is
 # not a build dependency).

@@ -121,6 +121,22 @@ inline std::vector<double> conserved_interior(pbxshock::Simulation& sim) {
   return v;
 }
 
+// Every value a checkpoint of the run would hold (all packs and levelsets, interior cells),
+// in a fixed order: what "bit for bit" compares.
+inline std::vector<double> checkpoint_state(pbxshock::Simulation& sim) {
+  const auto& s = sim.mesh().shape();
+  std::vector<double> v;
+  for (const auto& f : sim.model().checkpoint_fields()) {
+    auto h = Kokkos::create_mirror(Kokkos::HostSpace(), f.pack);
+    Kokkos::deep_copy(h, f.pack);
+    for (int p = 0; p < sim.mesh().num_local(); ++p)
+      for (int k = s.begin(2); k < s.end(2); ++k)
+        for (int j = s.begin(1); j < s.end(1); ++j)
+          for (int i = s.begin(0); i < s.end(0); ++i) v.push_back(h(p, f.var, k, j, i));
+  }
+  return v;
+}
+
 // The numeric rows of a CSV file with one header line.
 inline std::vector<std::vector<double>> csv_rows(const std::string& path) {
   std::ifstream in(path);
@@ -142,6 +158,13 @@ inline double global_sum(double v) {
   double s = 0;
   MPI_Allreduce(&v, &s, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   return s;
+}
+
+// Largest value over all ranks.
+inline double global_max(double v) {
+  double m = 0;
+  MPI_Allreduce(&v, &m, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return m;
 }
 
 }  // namespace testing_helpers

@@ -1,7 +1,7 @@
 // Decks with several materials (issue 9, item 1): the Materials, Geometry and Interfaces
 // lists are read into one setup per material (its composition, the shape it fills and its
 // own initial condition) and a table of every material pair; each fault names its parameter.
-// The run itself refuses such a deck with one clear line until the ghost-fluid solver exists.
+// Runs of such decks: unit_tests/test_multi_material_run.cpp.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -12,42 +12,11 @@
 #include "run/run_config.hpp"
 #include "run_command.hpp"
 #include "test_paths.hpp"
+#include "three_phase_deck.hpp"
 
 using namespace pbxshock;
 
 namespace {
-
-// A three-phase deck: an HMX crystal below y = 50 um with a round pore cut out, Estane above,
-// and a gas filling the pore; the HMX-Estane pair is bonded with 50 MPa, HMX-gas unbonded.
-testing_helpers::DeckBuilder three_phase_deck(const std::string& name) {
-  auto d = testing_helpers::small_deck(name);
-  d.set("Mesh/x_max", 1e-4).set("Mesh/y_max", 1e-4).set("Time/end_time", 1e-9);
-  d.set("Geometry/below/type", "half_plane").set("Geometry/below/y", 5e-5);
-  d.set("Geometry/pore/type", "circle").set("Geometry/pore/x", 5e-5).set("Geometry/pore/y", 2.5e-5).set("Geometry/pore/radius", 1e-5);
-  d.set("Geometry/crystal/type", "difference").set("Geometry/crystal/of", "below, pore");
-  d.set("Geometry/above/type", "half_plane").set("Geometry/above/y", 5e-5).set("Geometry/above/normal_y", -1.0);
-  d.set("Materials/hmx/region", "crystal")
-      .set("Materials/hmx/eos", "hmx_birch_murnaghan")
-      .set("Materials/hmx/thermal", "hmx_cp_table")
-      .set("Materials/hmx/strength", "elastic_plastic")
-      .set("Materials/hmx/chemistry", "tarver")
-      .set("Materials/hmx/Initial Condition/Uniform/density", 1900.0)
-      .set("Materials/hmx/Initial Condition/Uniform/pressure", 0.0);
-  d.set("Materials/estane/region", "above")
-      .set("Materials/estane/eos", "us_up")
-      .set("Materials/estane/cv", 2076.0)
-      .set("Materials/estane/reference_temperature", 298.14)
-      .set("Materials/estane/strength", "maxwell")
-      .set("Materials/estane/Initial Condition/Uniform/density", 1190.0)
-      .set("Materials/estane/Initial Condition/Uniform/pressure", 0.0)
-      .set("Materials/estane/Initial Condition/Uniform/velocity_y", -500.0);
-  d.set("Materials/gas/region", "pore")
-      .set("Materials/gas/Initial Condition/Uniform/density", 1.2)
-      .set("Materials/gas/Initial Condition/Uniform/pressure", 1e5);
-  d.set("Interfaces/grain_boundary/materials", "estane, hmx").set("Interfaces/grain_boundary/cohesive_strength", 5e7);
-  d.set("Interfaces/pore_wall/materials", "hmx gas").set("Interfaces/pore_wall/bond", "unbonded");
-  return d;
-}
 
 // The message read_run_config throws for `deck` ("" if it reads).
 std::string input_error(const testing_helpers::DeckBuilder& deck) {
@@ -62,7 +31,7 @@ std::string input_error(const testing_helpers::DeckBuilder& deck) {
 }  // namespace
 
 TEST(MaterialsDeck, ReadsEveryMaterialWithItsRegionStateAndInterfaces) {
-  const RunConfig c = read_run_config(three_phase_deck("materials_read").list());
+  const RunConfig c = read_run_config(testing_helpers::three_phase_deck("materials_read").list());
   ASSERT_EQ(c.materials.size(), 3u);
   // Deck order is kept: it decides who keeps an overlap.
   EXPECT_EQ(c.materials[0].name, "hmx");
@@ -94,7 +63,7 @@ TEST(MaterialsDeck, EachFaultNamesItsParameter) {
     testing_helpers::DeckBuilder deck;
     std::string expected;
   };
-  auto d = [](const std::string& n) { return three_phase_deck("materials_bad_" + n); };
+  auto d = [](const std::string& n) { return testing_helpers::three_phase_deck("materials_bad_" + n); };
   const std::vector<Case> cases = {
       {"both", d("both").set("Material/eos", "stiffened_gas"), "Material: give either Material (one material filling the domain) or Materials"},
       {"top_initial", d("top_initial").set("Initial Condition/type", "uniform"),
@@ -134,20 +103,26 @@ TEST(MaterialsDeck, EachFaultNamesItsParameter) {
   }
 }
 
-TEST(MaterialsDeck, CheckAcceptsItAndARunRefusesItInOneLine) {
-  const auto deck = three_phase_deck("materials_run");
-  const std::string path = testing_helpers::test_output_path("materials_run.xml");
-  const std::string out = testing_helpers::test_output_path("materials_run");
-  std::ofstream(path) << deck.xml();
-  std::filesystem::remove_all(out);
-  const auto check = testing_helpers::run_command(std::string(PBX_EXECUTABLE) + " --check '" + path + "'");
-  EXPECT_EQ(check.exit_code, 0) << check.output;
-  const auto run = testing_helpers::run_command(std::string(PBX_EXECUTABLE) + " '" + path + "'");
-  EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_NE(run.output.find("Materials: 3 materials read and checked, but this version runs one Material filling the "
-                            "domain; the multi-material (ghost-fluid) solver is not implemented yet"),
-            std::string::npos)
-      << run.output;
-  EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
-  EXPECT_FALSE(std::filesystem::exists(out));
+TEST(MaterialsDeck, MeshFaultsOfTheGhostFluidMethodAreDeckErrors) {
+  const auto d = [](const std::string& n) { return testing_helpers::three_phase_deck("materials_mesh_" + n); };
+  EXPECT_NE(input_error(d("oblong").set("Mesh/y_max", 2e-4)).find("with Materials the cells must be square"),
+            std::string::npos);
+  EXPECT_NE(input_error(d("small").set("Mesh/patch_cells_x", 4)).find("Mesh/patch_cells_x: 4; with Materials a patch needs at least 6"),
+            std::string::npos);
+  EXPECT_NE(input_error(d("void_piston").set("Boundary/y_low", "piston").set("Materials/hmx/region", "pore"))
+                .find("Boundary/y_low: a piston side in void"),
+            std::string::npos);
+  EXPECT_NE(input_error(d("band").set("Levelsets/band_cells", 4.0)).find("Levelsets/band_cells"), std::string::npos);
+}
+
+TEST(MaterialsDeck, EachPistonPushesItsOwnMaterialsRankineHugoniotState) {
+  // The piston on top pushes Estane: its inflow state is on Estane's Hugoniot, from Estane's
+  // state at rest relative to the piston (the material moves at -500 m/s: Up = 1500 - 500).
+  const RunConfig c = read_run_config(
+      testing_helpers::three_phase_deck("materials_piston").set("Boundary/y_high", "piston").set("Boundary/piston_speed", 1500.0).list());
+  EXPECT_EQ(c.piston_material[3], 1);
+  EXPECT_EQ(c.piston_material[2], -1);
+  // Us-Up Hugoniot of Estane (SPEC 2.2: rho0 1190, c0 1750, s 2.2): rho = rho0 Us / (Us - Up).
+  const double up = 1000, us = 1750 + 2.2 * up;
+  EXPECT_NEAR(c.boundaries.inflow_density[3], 1190 * us / (us - up), 1e-6 * 1190);
 }

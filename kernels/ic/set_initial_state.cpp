@@ -14,17 +14,9 @@ void set_initial_state(const InitialCondition& ic, const MaterialModel& m, const
     const int idx[3] = {i - ng0, j - ng1, k - ng2};
     Real x[3];
     for (int d = 0; d < 3; ++d) x[d] = x0(p, d) + (idx[d] + 0.5) * dx(p, d);
-    const FlowState s = initial_state(ic, x);
-    const Real e = initial_specific_energy(m, s);
-    u(p, cons::density, k, j, i) = s.rho;
-    Real kinetic = 0;
-    for (int d = 0; d < 3; ++d) {
-      u(p, cons::momentum(d), k, j, i) = s.rho * s.u[d];
-      kinetic += 0.5 * s.rho * s.u[d] * s.u[d];
-    }
-    u(p, cons::energy, k, j, i) = s.rho * e + kinetic;
-    for (int n = cons::count; n < v.nvar; ++n) u(p, n, k, j, i) = 0;
-    if (v.has_species()) u(p, v.species0, k, j, i) = s.rho;
+    Real q[max_flux_variables];
+    initial_conserved(m, initial_state(ic, x), q);
+    for (int n = 0; n < v.nvar; ++n) u(p, n, k, j, i) = q[n];
   });
 }
 

@@ -17,4 +17,13 @@ void clip_overlapping_levelsets(const PatchShape& shape, const Pack5& phi) {
   });
 }
 
+void subtract_earlier_levelsets(const PatchShape& shape, const Pack5& phi) {
+  const int count = int(phi.extent(1));
+  par_for("subtract_earlier_levelsets", interior_box(int(phi.extent(0)), shape), KOKKOS_LAMBDA(int p, int k, int j, int i) {
+    // Top-down, so each component is cut by the earlier ones' levelsets as the deck gave them.
+    for (int c = count - 1; c > 0; --c)
+      for (int e = 0; e < c; ++e) phi(p, c, k, j, i) = math::fmin(phi(p, c, k, j, i), -phi(p, e, k, j, i));
+  });
+}
+
 }  // namespace pbxshock

@@ -11,4 +11,9 @@ namespace pbxshock {
 // phi: (patch, material, k, j, i); interior cells of every component.
 void clip_overlapping_levelsets(const PatchShape& shape, const Pack5& phi);
 
+// The initial regions' priority (the material listed first keeps an overlap): every component
+// becomes its region less every earlier one's, phi_c = min(phi_c, -phi_e) for e < c (the
+// levelset of a difference; exact at the contour away from corners, and reinitialized after).
+void subtract_earlier_levelsets(const PatchShape& shape, const Pack5& phi);
+
 }  // namespace pbxshock

@@ -12,6 +12,9 @@ struct ReactionTotals {
   Real max_temperature = 0; // K
 };
 
-ReactionTotals reaction_totals(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const RealView1& cell_volume);
+// With a levelset pack phi (patch, material, k, j, i), only the cells that belong to
+// `material` count (output/composite_fields.hpp, cell_material).
+ReactionTotals reaction_totals(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const RealView1& cell_volume,
+                               const Pack5& phi = Pack5(), int material = -1);
 
 }  // namespace pbxshock

@@ -2,6 +2,8 @@
 // variables at once (five separate reductions cost 20 % of a run that writes history every step).
 #include "reduce/totals.hpp"
 
+#include "levelset/cell_material.hpp"
+
 namespace pbxshock {
 
 namespace detail {
@@ -32,11 +34,14 @@ struct reduction_identity<pbxshock::detail::TotalsValue> {
 
 namespace pbxshock {
 
-ConservedTotals conserved_totals(const PatchShape& shape, const Pack5& u, const RealView1& cell_volume) {
+ConservedTotals conserved_totals(const PatchShape& shape, const Pack5& u, const RealView1& cell_volume,
+                                 const Pack5& phi, int material) {
   detail::TotalsValue sum;
+  const int count = material < 0 ? 0 : int(phi.extent(1));
   par_reduce(
       "conserved_totals", interior_box(int(u.extent(0)), shape),
       KOKKOS_LAMBDA(int p, int k, int j, int i, detail::TotalsValue& s) {
+        if (count > 0 && cell_material(phi, count, p, k, j, i) != material) return;
         for (int v = 0; v < cons::count; ++v) s.v[v] += u(p, v, k, j, i) * cell_volume(p);
       },
       Kokkos::Sum<detail::TotalsValue>(sum));

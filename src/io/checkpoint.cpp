@@ -15,28 +15,26 @@
 
 namespace pbxshock {
 
-namespace {
-// Every variable of the pack: the five hydro ones by name, then the material's branch
-// stresses and species as conserved_variable_NN (their meaning is the deck's layout).
-std::vector<PackField> conserved_fields(const Pack5& u) {
-  std::vector<PackField> f = {{"conserved_density", u, cons::density}, {"conserved_momentum_x", u, cons::mom_x},
-                              {"conserved_momentum_y", u, cons::mom_y}, {"conserved_momentum_z", u, cons::mom_z},
-                              {"conserved_energy", u, cons::energy}};
+std::vector<PackField> conserved_checkpoint_fields(const Pack5& u, const std::string& prefix) {
+  std::vector<PackField> f = {{prefix + "conserved_density", u, cons::density},
+                              {prefix + "conserved_momentum_x", u, cons::mom_x},
+                              {prefix + "conserved_momentum_y", u, cons::mom_y},
+                              {prefix + "conserved_momentum_z", u, cons::mom_z},
+                              {prefix + "conserved_energy", u, cons::energy}};
   for (int v = cons::count; v < int(u.extent(1)); ++v) {
     char name[32];
     std::snprintf(name, sizeof(name), "conserved_variable_%02d", v);
-    f.push_back({name, u, v});
+    f.push_back({prefix + name, u, v});
   }
   return f;
 }
-}  // namespace
 
-void write_checkpoint(const std::string& path, const Mesh& mesh, const Pack5& u, const RunClock& c) {
+void write_checkpoint(const std::string& path, const Mesh& mesh, const std::vector<PackField>& fields, const RunClock& c) {
   // Write to a temporary name and rename only once every rank has written and closed its part
   // without error: a crash or a failed write mid-way never touches the last good checkpoint.
   const std::string tmp = path + ".partial";
   try {
-    write_patch_file(tmp, mesh, conserved_fields(u),
+    write_patch_file(tmp, mesh, fields,
                      {{"time", c.time}, {"step", double(c.step)}, {"next_field_time", c.next_field_time},
                       {"field_index", double(c.field_index)}, {"checkpoint_format", 1.0}});
   } catch (const RunError&) {
@@ -82,8 +80,8 @@ std::string latest_checkpoint(const std::string& dir) {
   return best;
 }
 
-RunClock read_checkpoint(const std::string& path, const Mesh& mesh, const Pack5& u) {
-  const auto a = read_patch_file(path, mesh, conserved_fields(u));
+RunClock read_checkpoint(const std::string& path, const Mesh& mesh, const std::vector<PackField>& fields) {
+  const auto a = read_patch_file(path, mesh, fields);
   for (const char* key : {"time", "step", "next_field_time", "field_index", "checkpoint_format"})
     if (!a.count(key)) throw InputError("Output/restart_from: \"" + path + "\" is not a pbxshock checkpoint (no " + key + ")");
   RunClock c;

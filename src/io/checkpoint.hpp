@@ -4,6 +4,7 @@
 #pragma once
 #include <string>
 
+#include "io/hdf5_patch_file.hpp"
 #include "mesh/mesh.hpp"
 
 namespace pbxshock {
@@ -18,8 +19,15 @@ struct RunClock {
 // Writes `path` + ".partial" and renames it to `path` when every rank has written its part, so
 // a checkpoint_NNNNNN.h5 is always complete; a failed write removes the .partial and leaves
 // the previous checkpoints as they were. Collective; throws RunError naming the file.
-void write_checkpoint(const std::string& path, const Mesh& mesh, const Pack5& conserved, const RunClock& clock);
-RunClock read_checkpoint(const std::string& path, const Mesh& mesh, const Pack5& conserved);
+// `fields` are every dataset the run's state needs (RunModel::checkpoint_fields).
+void write_checkpoint(const std::string& path, const Mesh& mesh, const std::vector<PackField>& fields, const RunClock& clock);
+RunClock read_checkpoint(const std::string& path, const Mesh& mesh, const std::vector<PackField>& fields);
+
+// Every variable of a conserved pack: the five hydro ones by name (conserved_density, ...),
+// then the material's branch stresses and species as conserved_variable_NN (their meaning is
+// the deck's layout). A non-empty prefix goes in front of each name ("hmx_"), so several
+// materials' packs share one file.
+std::vector<PackField> conserved_checkpoint_fields(const Pack5& u, const std::string& prefix = "");
 
 // The step of a file name checkpoint_NNNNNN.h5, or -1 for any other name (checkpoint_*.h5.partial).
 long checkpoint_step(const std::string& file_name);

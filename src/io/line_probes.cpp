@@ -6,17 +6,15 @@
 
 #include <cmath>
 
-#include "output/derived_fields.hpp"
-
 namespace pbxshock {
 
-LinePlotProbes::LinePlotProbes(const std::vector<ProbeSpec>& specs, const Mesh& mesh, const MaterialModel& material,
+LinePlotProbes::LinePlotProbes(const std::vector<ProbeSpec>& specs, const Mesh& mesh, const std::vector<OutputField>& fields,
                                const std::string& dir, long restart_step)
-    : material_(material), num_fields_(int(output_fields(material).size())) {
+    : num_fields_(int(fields.size())) {
   const auto& s = mesh.shape();
   const auto& m = mesh.spec();
   std::string header = "step,time,s,x,y,z";
-  for (const auto& f : output_fields(material)) header += "," + f.name;
+  for (const auto& f : fields) header += "," + f.name;
   for (const auto& spec : specs) {
     Probe pr;
     pr.spec = spec;
@@ -59,11 +57,11 @@ LinePlotProbes::LinePlotProbes(const std::vector<ProbeSpec>& specs, const Mesh& 
   }
 }
 
-void LinePlotProbes::sample(long step, double time, const Pack5& u) {
+void LinePlotProbes::sample(long step, double time, const CellSampler& sampler) {
   const int nf = num_fields_;
   for (auto& pr : probes_) {
     if (step % pr.spec.every != 0) continue;
-    gather_output_fields(material_, u, pr.cells, pr.values);
+    sampler(pr.cells, pr.values);
     auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pr.values);
     std::vector<double> mine(size_t(pr.spec.points) * nf, 0.0), all(mine.size(), 0.0);
     for (size_t c = 0; c < pr.point_of_cell.size(); ++c)

@@ -1,6 +1,7 @@
 // Line probes: output fields sampled at equally spaced points along lines, every N steps,
 // into probe_<name>.csv (long format: one row per point per sample), for y-t diagrams.
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -8,17 +9,21 @@
 #include "core/types.hpp"
 #include "io/csv_series.hpp"
 #include "io/output_config.hpp"
-#include "material/material.hpp"
+#include "output/derived_fields.hpp"
 #include "mesh/mesh.hpp"
 
 namespace pbxshock {
 
 class LinePlotProbes {
  public:
-  LinePlotProbes(const std::vector<ProbeSpec>& specs, const Mesh& mesh, const MaterialModel& material,
+  // Fills values (n, fields) at cells (n, 4) = (local patch, k, j, i) of this rank.
+  using CellSampler = std::function<void(const IntView2& cells, const RealView2& values)>;
+
+  // `fields` are the columns every point gets, in the order the sampler writes them.
+  LinePlotProbes(const std::vector<ProbeSpec>& specs, const Mesh& mesh, const std::vector<OutputField>& fields,
                  const std::string& directory, long restart_step);
   // Samples every probe due at this step (collective).
-  void sample(long step, double time, const Pack5& u);
+  void sample(long step, double time, const CellSampler& sampler);
 
  private:
   struct Probe {
@@ -30,7 +35,6 @@ class LinePlotProbes {
     RealView2 values;
   };
   std::vector<Probe> probes_;
-  MaterialModel material_;
   int num_fields_;
 };
 

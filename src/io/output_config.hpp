@@ -20,6 +20,9 @@ struct OutputConfig {
   int progress_every = 10;     // steps
   int checkpoint_every = 0;    // steps; 0: only the final checkpoint
   std::string restart_from;    // checkpoint file, "" for a fresh start
+  bool material_fields = true; // several materials: each one's own fields too (NaN outside it)
+  bool plots = false;          // PNG plots of the run at its end (io/run_plots.hpp)
+  std::string maps = "pressure,temperature,speed,schlieren";  // fields the plots map
   std::vector<ProbeSpec> probes;
 };
 

@@ -22,7 +22,17 @@ ListSpec output_parameters() {
       .integer("checkpoint_every", 0, "Steps between checkpoints (0: only the final one, always written).", 0, 1000000000)
       .text("restart_from", "", "Checkpoint file to restart from, or a directory: its latest complete checkpoint "
                                 "(checkpoint_NNNNNN.h5; a .partial is incomplete and passed over). \"\" for a fresh start. "
-                                "The rest of the deck must describe the same mesh.");
+                                "The rest of the deck must describe the same mesh.")
+      .flag("material_fields", true,
+            "With Materials: besides the composite fields (each cell its own material's value), write every material's "
+            "own fields as <material>_<field>, NaN outside that material's cells. Ignored with one Material.")
+      .flag("plots", false,
+            "At the end of the run, write PNG plots beside the outputs (scripts/plot_run.py, needs python3-matplotlib): "
+            "maps of `maps` for every field dump with the interfaces drawn, F(t) and the largest temperature, and a "
+            "space-time diagram of every probe's pressure. A failed plot is a warning, never a failed run.")
+      .text("maps", "pressure,temperature,speed,schlieren",
+            "Fields the plots map, comma-separated: any output field, `speed` (|V|) or `schlieren` (numerical "
+            "schlieren of density).");
   auto probe = std::make_shared<ListSpec>();
   probe->name = "<probe name>";
   probe->doc = "A line probe: `points` equally spaced samples from start to end (nearest cell), every `every` steps, "
@@ -49,6 +59,11 @@ OutputConfig read_output(const Teuchos::ParameterList& p, const Teuchos::Paramet
   o.progress_every = p.get<int>("progress_every");
   o.checkpoint_every = p.get<int>("checkpoint_every");
   o.restart_from = p.get<std::string>("restart_from");
+  o.material_fields = p.get<bool>("material_fields");
+  o.plots = p.get<bool>("plots");
+  o.maps = p.get<std::string>("maps");
+  if (o.plots && o.maps.find_first_not_of(" ,") == std::string::npos)
+    throw InputError("Output/maps: empty, but Output/plots is true: name the fields to map (pressure, temperature, ...)");
   const char* axes[3] = {"x", "y", "z"};
   for (auto it = probes.begin(); it != probes.end(); ++it) {
     const std::string name = probes.name(it);

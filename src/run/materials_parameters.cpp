@@ -39,10 +39,12 @@ ListSpec materials_parameters() {
   item->sublist(initial_condition_parameters());
   ListSpec s;
   s.name = "Materials";
-  s.doc = "Several materials on one mesh, each named by the user (give either this or Material). Where two "
-          "regions overlap, the material listed first keeps the overlap; where no region is, is void. NOT YET RUN: "
-          "this version reads and checks such a deck (pbxshock --check) but stops a run of it with exit code 2, "
-          "because the multi-material (ghost-fluid) solver is not written yet.";
+  s.doc = "Several materials on one mesh, each named by the user (give either this or Material), coupled by the "
+          "ghost-fluid method (docs/numerics.md). Where two regions overlap, the material listed first keeps the "
+          "overlap; where no region is, is void. At most 4 materials; 2D only; the cells must be square and "
+          "patches at least 6 cells wide (the method uses 6 ghost layers). Not yet done: debonding and contact on "
+          "closure (every material-material interface is a frictionless contact that never opens, whatever "
+          "Interfaces says; every material-void one a free surface).";
   s.item = item;
   return s;
 }
@@ -62,6 +64,29 @@ ListSpec interfaces_parameters() {
   s.doc = "How each pair of the Materials meets: bonded with a cohesive strength, or never bonded.";
   s.item = item;
   return s;
+}
+
+ListSpec levelset_parameters() {
+  ListSpec s;
+  s.name = "Levelsets";
+  s.doc = "Transport and reinitialization of the materials' levelsets (used with Materials only; docs/numerics.md).";
+  s.real("band_cells", 8, "cells",
+         "Half-width of the narrow band the levelsets are computed in; beyond it they are held at +-band. It must "
+         "reach past the ghost band (3.5 cells) and its probes (1.5 cells).",
+         5.5, 100)
+      .integer("reinit_interval", 5, "Steps between reinitializations to a signed distance (0: never).", 0, 1000000)
+      .integer("reinit_iterations", 10, "Pseudo-time steps (TVD-RK3) of one reinitialization.", 1, 1000)
+      .real("reinit_cfl", 0.3, "", "Pseudo-time step of the reinitialization over the cell size.", 0.01, 0.5);
+  return s;
+}
+
+LevelsetControl read_levelset_control(const Teuchos::ParameterList& p) {
+  LevelsetControl c;
+  c.band_cells = p.get<double>("band_cells");
+  c.reinit_interval = p.get<int>("reinit_interval");
+  c.reinit_iterations = p.get<int>("reinit_iterations");
+  c.reinit_cfl = p.get<double>("reinit_cfl");
+  return c;
 }
 
 std::vector<MaterialSetup> read_materials(const Teuchos::ParameterList& materials, const ShapeSet& geometry, int dim,

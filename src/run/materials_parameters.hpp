@@ -39,8 +39,18 @@ struct InterfaceTable {
   const InterfaceSpec& between(int a, int b) const;
 };
 
+// The levelsets' transport and reinitialization (used with Materials only).
+struct LevelsetControl {
+  double band_cells = 8;      // narrow band half-width, cells
+  int reinit_interval = 5;    // steps between reinitializations; 0: never
+  int reinit_iterations = 10; // pseudo-time steps per reinitialization
+  double reinit_cfl = 0.3;    // pseudo-time step / cell size
+};
+
 ListSpec materials_parameters();
 ListSpec interfaces_parameters();
+ListSpec levelset_parameters();
+LevelsetControl read_levelset_control(const Teuchos::ParameterList& p);
 
 // The validated `Materials` list (InputError naming the material and parameter otherwise).
 std::vector<MaterialSetup> read_materials(const Teuchos::ParameterList& materials, const ShapeSet& geometry, int dim,

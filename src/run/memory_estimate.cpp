@@ -68,7 +68,8 @@ MemoryEstimate estimate_memory(const MeshSpec& mesh, const MaterialModel& materi
                                int nranks, double np) {
   double cells = 1, interior = 1;  // per patch, with ghosts and without
   for (int d = 0; d < 3; ++d) {
-    const double n = d < mesh.dim ? mesh.patch_cells[d] : 1, ng = d < mesh.dim ? eno3_ghosts : 0;
+    const double n = d < mesh.dim ? mesh.patch_cells[d] : 1;
+    const double ng = d < mesh.dim ? (mesh.ghost_layers > 0 ? mesh.ghost_layers : eno3_ghosts) : 0;
     cells *= n + 2 * ng;
     interior *= n;
   }
@@ -127,6 +128,46 @@ MemoryEstimate estimate_memory(const MeshSpec& mesh, const MaterialModel& materi
   transient("output write buffer", write, false);
   transient("initial-condition corners", np * 3 * real, true);
   return e;
+}
+
+MemoryEstimate estimate_run_memory(const RunConfig& c, int nranks, double np) {
+  if (c.materials.empty()) return estimate_memory(c.mesh, c.material, c.output.probes, nranks, np);
+  // Several materials: the mesh, halo and probe items of the widest material, then each
+  // material's solver and output packs, the levelsets and the composite output.
+  const MaterialModel* widest = &c.materials[0].model;
+  for (const auto& m : c.materials)
+    if (m.model.vars.nvar > widest->vars.nvar) widest = &m.model;
+  MemoryEstimate e;
+  const char* per_material[] = {"conserved state", "levelset", "RK3 stages", "cell temperatures", "output fields"};
+  double composite_fields = 1;  // the material id, then at most every material's fields
+  for (const auto& m : c.materials) {
+    const MemoryEstimate one = estimate_memory(c.mesh, m.model, {}, nranks, np);
+    for (const char* what : per_material)
+      if (one.item(what) > 0) e.items.push_back({m.name + ": " + what, one.item(what), true, false});
+    composite_fields += double(output_fields(m.model).size());
+  }
+  const MemoryEstimate shared = estimate_memory(c.mesh, *widest, c.output.probes, nranks, np);
+  e.patches = shared.patches;
+  e.local_patches = shared.local_patches;
+  for (const auto& item : shared.items) {
+    bool solver_item = false;
+    for (const char* what : per_material) solver_item = solver_item || item.what == what;
+    if (!solver_item) e.items.push_back(item);
+  }
+  // Levelsets: the field, its stage start, rate and pre-reinitialization copy per material;
+  // one material's velocity; the composite output fields.
+  const double cells = shared.item("conserved state") / (widest->vars.nvar * sizeof(Real));
+  const double nmat = double(c.materials.size());
+  e.items.push_back({"levelsets", 4 * nmat * cells * sizeof(Real), true, false});
+  e.items.push_back({"levelset velocity", c.mesh.dim * cells * sizeof(Real), true, false});
+  e.items.push_back({"composite output fields", composite_fields * cells * sizeof(Real), true, false});
+  return e;
+}
+
+double estimate_total_run_memory(const RunConfig& c, int nranks) {
+  const double T = mesh_patches(c.mesh), n = nranks, small = std::floor(T / n), larger = std::fmod(T, n);
+  return (n - larger) * estimate_run_memory(c, nranks, small).per_rank() +
+         larger * estimate_run_memory(c, nranks, small + 1).per_rank();
 }
 
 double estimate_total_memory(const MeshSpec& mesh, const MaterialModel& material, const std::vector<ProbeSpec>& probes,

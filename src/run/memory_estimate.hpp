@@ -46,6 +46,12 @@ long patches_of_rank(long total_patches, int nranks, int rank);
 double estimate_total_memory(const MeshSpec& mesh, const MaterialModel& material, const std::vector<ProbeSpec>& probes,
                              int nranks);
 
+// The estimate of the run a deck describes: estimate_memory for one Material; with Materials,
+// every material's solver and output packs, the levelsets and the composite output (an
+// estimate built from the same items, not checked byte for byte by a test).
+MemoryEstimate estimate_run_memory(const RunConfig& config, int nranks, double local_patches);
+double estimate_total_run_memory(const RunConfig& config, int nranks);
+
 // "21.4 TB", "512 MB", "3.1 kB" (decimal units, as df and free -H print them).
 std::string byte_text(double bytes);
 

@@ -55,7 +55,7 @@ std::string mesh_index_problem(const MeshSpec& m) {
            " a patch index holds; use larger patches (Mesh/patch_cells_*)";
   }
   double cells = 1;
-  for (int d = 0; d < m.dim; ++d) cells *= m.patch_cells[d] + 2.0 * eno3_ghosts;
+  for (int d = 0; d < m.dim; ++d) cells *= m.patch_cells[d] + 2.0 * (m.ghost_layers > 0 ? m.ghost_layers : eno3_ghosts);
   if (cells > INT_MAX)
     return "Mesh: a patch of " + cells_text(m, true) + " cells holds " + number_text(cells) +
            " cells with its ghosts, more than the " + std::to_string(INT_MAX) +
@@ -67,7 +67,7 @@ std::string memory_problem(const RunConfig& c, int nranks, int ranks_on_node, do
                            const AvailableMemory& have) {
   if (node_bytes <= have.bytes) return "";
   const long largest = long(std::ceil(mesh_patches(c.mesh) / nranks));
-  const MemoryEstimate e = estimate_memory(c.mesh, c.material, c.output.probes, nranks, double(largest));
+  const MemoryEstimate e = estimate_run_memory(c, nranks, double(largest));
   auto items = e.items;
   std::sort(items.begin(), items.end(), [](const MemoryItem& a, const MemoryItem& b) { return a.bytes > b.bytes; });
   std::string parts;
@@ -76,7 +76,7 @@ std::string memory_problem(const RunConfig& c, int nranks, int ranks_on_node, do
   std::string need = byte_text(node_bytes) + " of memory on this node";
   if (ranks_on_node > 1) need += " for its " + std::to_string(ranks_on_node) + " ranks";
   if (nranks > ranks_on_node)
-    need += ", " + byte_text(estimate_total_memory(c.mesh, c.material, c.output.probes, nranks)) + " in all";
+    need += ", " + byte_text(estimate_total_run_memory(c, nranks)) + " in all";
   return "Mesh: " + cells_text(c.mesh, false) + " cells need " + need + " (per rank: " + parts + ", ...) but this node has " +
          byte_text(have.bytes) + " available (" + have.source + "); use fewer cells or more nodes";
 }
@@ -102,19 +102,13 @@ std::string preflight_checks(const RunConfig& c) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &nranks);
 
-  // 0. What this version cannot run yet, although the deck is valid (`--check` accepts it):
-  // several materials need the ghost-fluid solver (issue 9), which is not written yet.
-  if (!c.materials.empty())
-    throw InputError("Materials: " + std::to_string(c.materials.size()) +
-                     " materials read and checked, but this version runs one Material filling the domain; the "
-                     "multi-material (ghost-fluid) solver is not implemented yet (docs/decks.md)");
   // 1. Index ranges: every rank decides alike from the deck, so each throws on its own.
   if (const std::string p = mesh_index_problem(c.mesh); !p.empty()) throw InputError(p);
 
   // 2. Memory, node by node: this rank's estimate summed over the ranks sharing its node.
   const long patches = long(mesh_patches(c.mesh));
   const double mine =
-      estimate_memory(c.mesh, c.material, c.output.probes, nranks, double(patches_of_rank(patches, nranks, rank))).per_rank();
+      estimate_run_memory(c, nranks, double(patches_of_rank(patches, nranks, rank))).per_rank();
   MPI_Comm node;
   MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
   int node_rank, node_size;

@@ -4,6 +4,7 @@
 // *_parameters file next to it (src/mesh, src/solver, src/io, src/run); this header only
 // aggregates them.
 #pragma once
+#include <array>
 #include <string>
 
 #include <Teuchos_ParameterList.hpp>
@@ -33,6 +34,8 @@ struct RunConfig {
   // unused, and `geometry` holds the shapes the materials fill. Empty for a `Material` deck.
   std::vector<MaterialSetup> materials;
   InterfaceTable interfaces;
+  LevelsetControl levelsets;
+  std::array<int, 6> piston_material{-1, -1, -1, -1, -1, -1};  // the material each piston side pushes
   ShapeSet geometry{{}, "Geometry"};
 };
 

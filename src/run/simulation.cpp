@@ -15,16 +15,15 @@
 
 #include "core/error.hpp"
 #include "core/mpi_broadcast.hpp"
-#include "ic/set_initial_state.hpp"
 #include "io/hdf5_patch_file.hpp"
 #include "io/output_directory.hpp"
+#include "io/run_plots.hpp"
 #include "io/text_file.hpp"
 #include "io/xdmf.hpp"
-#include "output/derived_fields.hpp"
-#include "reduce/reaction_totals.hpp"
-#include "reduce/totals.hpp"
 #include "run/memory_estimate.hpp"
+#include "run/multi_material_run.hpp"
 #include "run/preflight.hpp"
+#include "run/single_material_run.hpp"
 
 namespace pbxshock {
 
@@ -49,20 +48,13 @@ Simulation::Simulation(const RunConfig& config, const Teuchos::ParameterList& de
   // memory, a missing checkpoint or an unusable output directory stop here, on every rank.
   config_.output.restart_from = preflight_checks(config_);
   allocate();
-  const MaterialModel& mat = config_.material;
-  const auto& s = mesh_->shape();
 
   const bool restart = !config_.output.restart_from.empty();
   if (restart) {
-    clock_ = read_checkpoint(config_.output.restart_from, *mesh_, solver_->conserved());
+    clock_ = read_checkpoint(config_.output.restart_from, *mesh_, model_->checkpoint_fields());
+    model_->restarted(clock_);
   } else {
-    // Patch corners to the device for the initial-condition kernel.
-    RealView2 x0("patch_x0", mesh_->num_local(), 3);
-    auto h = Kokkos::create_mirror_view(x0);
-    for (int lp = 0; lp < mesh_->num_local(); ++lp)
-      for (int d = 0; d < 3; ++d) h(lp, d) = mesh_->geometry(lp).x0[d];
-    Kokkos::deep_copy(x0, h);
-    set_initial_state(config_.initial, mat, s, x0, mesh_->dx(), solver_->conserved());
+    model_->set_initial_state();
   }
 
   if (is_root()) {
@@ -82,24 +74,22 @@ Simulation::Simulation(const RunConfig& config, const Teuchos::ParameterList& de
   }
   MPI_Barrier(MPI_COMM_WORLD);
   const long restart_step = restart ? clock_.step : -1;
-  history_ = std::make_unique<CsvSeries>(
-      path("history.csv"), "step,time,dt,mass,momentum_x,momentum_y,momentum_z,energy,final_gas_mass,max_temperature",
-      restart_step, is_root());
-  probes_ = std::make_unique<LinePlotProbes>(config_.output.probes, *mesh_, mat, config_.output.directory, restart_step);
+  std::string columns = "step,time,dt";
+  for (const auto& c : model_->history_columns()) columns += "," + c;
+  history_ = std::make_unique<CsvSeries>(path("history.csv"), columns, restart_step, is_root());
+  probes_ = std::make_unique<LinePlotProbes>(config_.output.probes, *mesh_, model_->field_list(), config_.output.directory,
+                                             restart_step);
 }
 
 void Simulation::allocate() {
   // The preflight estimate passed, yet an allocation can still fail (ulimit -v, another
   // process taking the memory meanwhile): end the setup with one message on every rank. The
   // allocations make no MPI calls, so every rank reaches the agreement below.
-  const MaterialModel& mat = config_.material;
   std::string failure;
   try {
-    mesh_ = std::make_unique<Mesh>(config_.mesh, config_.boundaries, mpi_rank(), mpi_size(), mat.vars);
-    solver_ = std::make_unique<HydroSolver>(*mesh_, mat, config_.scheme, config_.time.cfl, config_.time.max_dt);
-    const auto& s = mesh_->shape();
-    field_list_ = output_fields(mat);
-    output_fields_ = Pack5("output_fields", mesh_->num_local(), int(field_list_.size()), s.total(2), s.total(1), s.total(0));
+    mesh_ = std::make_unique<Mesh>(config_.mesh, config_.boundaries, mpi_rank(), mpi_size(), halo_layout(config_));
+    if (config_.materials.empty()) model_ = std::make_unique<SingleMaterialRun>(config_, *mesh_);
+    else model_ = std::make_unique<MultiMaterialRun>(config_, *mesh_);
   } catch (const std::exception& e) {
     // std::bad_alloc from the host containers; Kokkos turns its own failed allocation into a
     // std::runtime_error ("Kokkos failed to allocate memory for label ..."). Anything else
@@ -107,8 +97,7 @@ void Simulation::allocate() {
     if (!dynamic_cast<const std::bad_alloc*>(&e) && std::string(e.what()).find("failed to allocate memory") == std::string::npos)
       throw;
     const long patches = long(mesh_patches(config_.mesh));
-    const double need = estimate_memory(config_.mesh, mat, config_.output.probes, mpi_size(),
-                                        double(patches_of_rank(patches, mpi_size(), mpi_rank())))
+    const double need = estimate_run_memory(config_, mpi_size(), double(patches_of_rank(patches, mpi_size(), mpi_rank())))
                             .per_rank();
     failure = "Mesh: out of memory while allocating the run (about " + byte_text(need) +
               " per rank): the process may not have all the node's memory (ulimit -v, a job memory limit)";
@@ -120,26 +109,38 @@ void Simulation::allocate() {
 Simulation::~Simulation() = default;
 
 int Simulation::field_index(const std::string& name) const {
-  for (size_t f = 0; f < field_list_.size(); ++f)
-    if (field_list_[f].name == name) return int(f);
+  const auto& list = model_->field_list();
+  for (size_t f = 0; f < list.size(); ++f)
+    if (list[f].name == name) return int(f);
   return -1;
 }
 
+HydroSolver& Simulation::solver() {
+  auto* single = dynamic_cast<SingleMaterialRun*>(model_.get());
+  if (!single) throw std::logic_error("Simulation::solver(): a Materials deck has one solver per material");
+  return single->solver();
+}
+
 Kokkos::View<Real*****, Layout, Kokkos::HostSpace> Simulation::host_output_fields() {
-  compute_output_fields(config_.material, mesh_->shape(), solver_->conserved(), output_fields_);
-  return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), output_fields_);
+  model_->compute_output_fields();
+  auto h = Kokkos::create_mirror(Kokkos::HostSpace(), model_->output_field_pack());
+  Kokkos::deep_copy(h, model_->output_field_pack());
+  return h;
 }
 
 void Simulation::write_fields(bool scheduled) {
-  compute_output_fields(config_.material, mesh_->shape(), solver_->conserved(), output_fields_);
   std::vector<PackField> fields;
   std::vector<std::string> names;
-  for (int f = 0; f < int(field_list_.size()); ++f) {
-    const std::string& name = field_list_[f].name;
-    if (name == "velocity_z" && mesh_->shape().dim < 3) continue;  // zero in 1D/2D runs
-    if (name == "velocity_y" && mesh_->shape().dim < 2) continue;
-    fields.push_back({name, output_fields_, f});
+  for (auto& field : model_->compute_output_fields()) {
+    const std::string& name = field.name;
+    // Zero in 1D/2D runs (a material's velocity_z, hmx_velocity_z too).
+    const auto ends_with = [&](const std::string& tail) {
+      return name.size() >= tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+    };
+    if (ends_with("velocity_z") && mesh_->shape().dim < 3) continue;
+    if (ends_with("velocity_y") && mesh_->shape().dim < 2) continue;
     names.push_back(name);
+    fields.push_back(std::move(field));
   }
   const std::string h5 = numbered("fields", clock_.field_index, ".h5");
   try {
@@ -159,22 +160,22 @@ void Simulation::write_fields(bool scheduled) {
 }
 
 void Simulation::write_history_row(double dt) {
-  ConservedTotals local = conserved_totals(mesh_->shape(), solver_->conserved(), mesh_->cell_volume()), total{};
-  MPI_Reduce(local.data(), total.data(), int(total.size()), MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
-  const ReactionTotals r = reaction_totals(config_.material, mesh_->shape(), solver_->conserved(), mesh_->cell_volume());
-  double final_gas = 0, max_T = 0;
-  MPI_Reduce(&r.final_gas_mass, &final_gas, 1, MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
-  MPI_Reduce(&r.max_temperature, &max_T, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+  const std::vector<double> values = model_->history_values();
   if (!is_root()) return;
   auto& out = history_->row();
   out << clock_.step << "," << clock_.time << "," << dt;
-  for (double v : total) out << "," << v;
-  out << "," << final_gas << "," << max_T << "\n";
+  for (double v : values) out << "," << v;
+  out << "\n";
   history_->flush();
 }
 
 void Simulation::write_checkpoint_now(const std::string& name) {
-  write_checkpoint(path(name), *mesh_, solver_->conserved(), clock_);
+  write_checkpoint(path(name), *mesh_, model_->checkpoint_fields(), clock_);
+}
+
+void Simulation::sample_probes() {
+  probes_->sample(clock_.step, clock_.time,
+                  [this](const IntView2& cells, const RealView2& values) { model_->sample_cells(cells, values); });
 }
 
 void Simulation::progress_line(double dt, double wall_now) {
@@ -212,10 +213,14 @@ RunSummary Simulation::run_steps() {
          << " rank(s), " << ExecSpace::name() << " with concurrency " << ExecSpace().concurrency()
          << (restart ? ", restarted at step " + std::to_string(clock_.step) : std::string()) << std::endl;
   if (is_root() && !config_.material_summary.empty()) log_ << "pbxshock: " << config_.material_summary << std::endl;
+  if (is_root())
+    for (const auto& m : config_.materials)
+      log_ << "pbxshock: material " << m.name << " fills " << m.region << (m.summary.empty() ? "" : "; " + m.summary)
+           << std::endl;
   if (!restart) {
     write_fields();
     write_history_row(0.0);
-    probes_->sample(0, 0.0, solver_->conserved());
+    sample_probes();
   }
   const double start = wall_clock();
   progress_last_wall_ = start;
@@ -235,12 +240,12 @@ RunSummary Simulation::run_steps() {
       if (stop) { summary.stop_reason = "reached max_wall_seconds"; break; }
     }
     try {
-      dt = solver_->stable_dt();
+      dt = model_->stable_dt();
       double target = tc.end_time;
       if (clock_.next_field_time < target) target = clock_.next_field_time;
       const bool lands = clock_.time + dt >= target;
       if (lands) dt = target - clock_.time;
-      solver_->step(dt);
+      model_->step(dt);
       clock_.time = lands ? target : clock_.time + dt;
     } catch (const CollectiveRunError& e) {
       // Keep the evidence: the failing state goes out as one more field dump.
@@ -253,7 +258,7 @@ RunSummary Simulation::run_steps() {
     fields_current = false;
     if (clock_.time >= clock_.next_field_time && clock_.time < tc.end_time) { write_fields(); fields_current = true; }
     if (clock_.step % oc.history_every == 0) write_history_row(dt);
-    probes_->sample(clock_.step, clock_.time, solver_->conserved());
+    sample_probes();
     if (oc.checkpoint_every > 0 && clock_.step % oc.checkpoint_every == 0)
       write_checkpoint_now(numbered("checkpoint", clock_.step, ".h5"));
     if (clock_.step % oc.progress_every == 0) progress_line(dt, wall_clock());
@@ -272,6 +277,7 @@ RunSummary Simulation::run_steps() {
          << "\npbxshock: outputs in " << oc.directory << "/ (fields_*.h5 + .xmf, history.csv, "
          << (oc.probes.empty() ? "" : "probe_*.csv, ") << "checkpoint_" << std::setw(6) << std::setfill('0') << clock_.step
          << std::setfill(' ') << ".h5, deck_defaulted.xml)" << std::endl;
+  if (oc.plots && is_root()) plot_run(oc.directory, oc.maps, log_);
   return summary;
 }
 

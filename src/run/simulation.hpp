@@ -11,6 +11,7 @@
 #include "io/line_probes.hpp"
 #include "output/derived_fields.hpp"
 #include "run/run_config.hpp"
+#include "run/run_model.hpp"
 #include "solver/hydro_solver.hpp"
 
 namespace pbxshock {
@@ -32,12 +33,15 @@ class Simulation {
   RunSummary run();
 
   const RunClock& clock() const { return clock_; }
-  HydroSolver& solver() { return *solver_; }
+  RunModel& model() { return *model_; }
+  // The single-material solver (a `Material` deck; throws std::logic_error for a Materials deck).
+  HydroSolver& solver();
   Mesh& mesh() { return *mesh_; }
-  // Output fields (patch, field, k, j, i) of this rank's patches, on the host.
+  // Output fields (patch, field, k, j, i) of this rank's patches, on the host (the composite
+  // fields with several materials).
   Kokkos::View<Real*****, Layout, Kokkos::HostSpace> host_output_fields();
   // The names of those fields, in order; field_index("pressure") finds one (-1 if absent).
-  const std::vector<OutputField>& output_field_list() const { return field_list_; }
+  const std::vector<OutputField>& output_field_list() const { return model_->field_list(); }
   int field_index(const std::string& name) const;
 
  private:
@@ -46,6 +50,7 @@ class Simulation {
   void write_fields(bool scheduled = true);  // scheduled: on the field_interval schedule
   void write_history_row(double dt);
   void write_checkpoint_now(const std::string& name);
+  void sample_probes();
   void progress_line(double dt, double wall_now);
   bool is_root() const { return mesh_->rank() == 0; }
   std::string path(const std::string& file) const { return config_.output.directory + "/" + file; }
@@ -53,9 +58,7 @@ class Simulation {
   RunConfig config_;
   std::ostream& log_;
   std::unique_ptr<Mesh> mesh_;
-  std::unique_ptr<HydroSolver> solver_;
-  std::vector<OutputField> field_list_;
-  Pack5 output_fields_;
+  std::unique_ptr<RunModel> model_;
   RunClock clock_;
   std::unique_ptr<CsvSeries> history_;
   std::unique_ptr<LinePlotProbes> probes_;

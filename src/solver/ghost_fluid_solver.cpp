@@ -39,6 +39,7 @@ GhostFluidSolver::GhostFluidSolver(Mesh& mesh, const std::vector<GhostFluidMater
                                   std::to_string(mat.far_state.size()) + " values for " +
                                   std::to_string(mat.model.vars.nvar) + " variables");
     solvers_.push_back(std::make_unique<HydroSolver>(mesh, mat.model, scheme, settings.cfl, settings.max_dt));
+    if (mat.own_inflow) solvers_.back()->set_piston_inflow(mat.inflow_density, mat.inflow_energy);
     device_.model[m] = flux_model(mat.model);
     device_.u[m] = solvers_.back()->conserved();
     for (int v = 0; v < mat.model.vars.nvar; ++v) far(m, v) = mat.far_state[v];
@@ -110,10 +111,9 @@ void GhostFluidSolver::step(double dt) {
   ++steps_;
   if (settings_.reinit_interval > 0 && steps_ % settings_.reinit_interval == 0)
     for (int m = 0; m < count(); ++m) levelsets_.reinitialize(m);
-  else
-    levelsets_.fill_ghosts();
   for (auto& solver : solvers_) solver->react(0.5 * dt);
-  // Current ghost bands for the next time step's bound and for anyone reading the state.
+  // Current ghost bands (and levelset halos, after the clipping) for the next time step's
+  // bound and for anyone reading the state.
   fill_ghosts();
 }
 

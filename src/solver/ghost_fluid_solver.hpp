@@ -8,9 +8,10 @@
 // What this version does not do yet (issue 9): bonded/unbonded interfaces, debonding and
 // contact on closure (every material-material interface is a frictionless contact, every
 // material-void one a free surface); chemistry is not masked to real cells; the levelset band
-// beyond the ghost band moves with the far state's velocity (keep the far state at rest);
-// decks, outputs and checkpoints do not know it. Tested by unit_tests/test_ghost_fluid.cpp.
+// beyond the ghost band moves with the far state's velocity (keep the far state at rest).
+// Tested by unit_tests/test_ghost_fluid.cpp; decks run it through run/multi_material_run.hpp.
 #pragma once
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,10 @@ struct GhostFluidMaterial {
   // state at rest (the outer levelset band moves with its velocity), never read by a real
   // cell's flux.
   std::vector<Real> far_state;
+  // own_inflow: the piston inflow state (density, specific internal energy per side; density
+  // 0: zero gradient) this material's pack takes instead of the mesh's (HydroSolver::set_piston_inflow).
+  bool own_inflow = false;
+  std::array<double, 6> inflow_density{}, inflow_energy{};
 };
 
 struct GhostFluidSettings {
@@ -52,6 +57,8 @@ class GhostFluidSolver {
   double stable_dt();
   void step(double dt);
   long steps() const { return steps_; }
+  // Steps taken before (a restart): the reinitialization schedule counts from them.
+  void set_steps(long steps) { steps_ = steps; }
   // Exchanges every pack's halos, extends every material into its ghost band and exchanges
   // again, so ghost bands are current (done by step; call it after setting the state).
   void fill_ghosts();

@@ -6,6 +6,7 @@
 #include <mpi.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "chemistry/chemistry_step.hpp"
@@ -47,27 +48,54 @@ HydroSolver::HydroSolver(Mesh& mesh, const MaterialModel& material, const Scheme
               np, nvar, s.total(2), s.total(1), s.total(0));
   if (needs_temperature(material)) temperature_ = Pack4("cell_temperature", np, s.total(2), s.total(1), s.total(0));
   const BoundaryConditions& bc = mesh.boundaries();
+  inflow_rate_ = piston_inflow_rate(bc.inflow_density, bc.inflow_energy);
+}
+
+double HydroSolver::piston_inflow_rate(const std::array<double, 6>& density, const std::array<double, 6>& energy) const {
+  const BoundaryConditions& bc = mesh_.boundaries();
+  const auto& s = mesh_.shape();
+  double fastest = 0;
   for (int side = 0; side < 2 * s.dim; ++side) {
-    if (bc.kind[side] != BoundaryKind::piston || !bc.hugoniot_inflow || !(bc.inflow_density[side] > 0)) continue;
+    if (bc.kind[side] != BoundaryKind::piston || !bc.hugoniot_inflow || !(density[side] > 0)) continue;
     const int d = side / 2;
-    const double rho = bc.inflow_density[side], up = bc.piston_speed[side];
+    const double rho = density[side], up = bc.piston_speed[side];
     Real q[max_flux_variables] = {};
     q[cons::density] = rho;
     q[cons::momentum(d)] = rho * up;
-    q[cons::energy] = rho * bc.inflow_energy[side] + 0.5 * rho * up * up;
-    const Primitive w = primitive_from_conserved(flux_model(material), q);  // the kernels' own c^2 (c_L for solids)
+    q[cons::energy] = rho * energy[side] + 0.5 * rho * up * up;
+    const Primitive w = primitive_from_conserved(flux_model(material_), q);  // the kernels' own c^2 (c_L for solids)
     // As the CFL kernel (reduce/cfl.hpp): sum_d (|u_d| + c_L) / dx_d.
     double rate = 0;
     for (int e = 0; e < s.dim; ++e) {
-      const double spacing = (mesh.spec().hi[e] - mesh.spec().lo[e]) / double(mesh.spec().cells[e]);
+      const double spacing = (mesh_.spec().hi[e] - mesh_.spec().lo[e]) / double(mesh_.spec().cells[e]);
       rate += ((e == d ? up : 0.0) + std::sqrt(std::max(w.c2, 0.0))) / spacing;
     }
-    inflow_rate_ = std::max(inflow_rate_, rate);
+    fastest = std::max(fastest, rate);
   }
+  return fastest;
+}
+
+void HydroSolver::set_piston_inflow(const std::array<double, 6>& density, const std::array<double, 6>& energy) {
+  own_inflow_ = RealView1("material_piston_inflow", 12);
+  auto h = Kokkos::create_mirror(own_inflow_);
+  const BoundaryConditions& bc = mesh_.boundaries();
+  for (int side = 0; side < 6; ++side) {
+    const bool set = bc.kind[side] == BoundaryKind::piston && bc.hugoniot_inflow;
+    h(2 * side) = set ? density[side] : 0.0;
+    h(2 * side + 1) = set ? energy[side] : 0.0;
+  }
+  Kokkos::deep_copy(own_inflow_, h);
+  inflow_rate_ = piston_inflow_rate(density, energy);
 }
 
 void HydroSolver::fill_ghosts(const Pack5& u) {
-  exchange_halos(mesh_.halo(), u, material_.vars);
+  // A material among several pushes its own inflow state: the plan's is swapped in for this
+  // exchange (the plan is shared by every material's pack) and put back after.
+  HaloPlan& plan = mesh_.halo();
+  const RealView1 mesh_inflow = plan.map.side_inflow;
+  if (own_inflow_.data()) plan.map.side_inflow = own_inflow_;
+  exchange_halos(plan, u, material_.vars);
+  plan.map.side_inflow = mesh_inflow;
   if (mesh_.boundaries().any(BoundaryKind::free_surface)) apply_free_surface_ghosts(mesh_.halo().map, flux_model(material_), u);
 }
 
@@ -76,6 +104,8 @@ double HydroSolver::stable_dt(const MaterialCells& cells) {
   MPI_Allreduce(&local, &rate, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   if (rate >= bad_state_rate) report_bad_state(cells);
   rate = std::max(rate, inflow_rate_);
+  // One material among several may have no cells left (or none yet): it bounds nothing.
+  if (!(rate > 0) && cells.component >= 0) return std::numeric_limits<double>::infinity();
   if (!(rate > 0)) throw RunError("stable_dt: the state has no signal speed (zero sound speed everywhere)");
   double dt = cfl_ / rate;
   // Explicit Maxwell relaxation: dt <= tau keeps -S/tau well inside RK3's stability interval.

@@ -3,6 +3,8 @@
 // with the stress constraints, the Strang-split chemistry around the transport step, and the
 // global stable time step.
 #pragma once
+#include <array>
+
 #include "flux/split_flux_divergence.hpp"
 #include "material/material.hpp"
 #include "mesh/mesh.hpp"
@@ -36,12 +38,18 @@ class HydroSolver {
   const MaterialModel& material() const { return material_; }
   Mesh& mesh() { return mesh_; }
   void fill_ghosts(const Pack5& u);
+  // The Rankine-Hugoniot state (density, specific internal energy) this material's pack takes
+  // at each piston side, in place of the mesh's (several materials: the piston's material has
+  // the mesh's, every other one zero gradient: density 0).
+  void set_piston_inflow(const std::array<double, 6>& density, const std::array<double, 6>& energy);
   // Largest RKF45 substep count of any cell in the last step (0 without chemistry).
   int chemistry_substeps() const { return chemistry_substeps_; }
 
  private:
   void compute_rate(const Pack5& u, double dt);
   [[noreturn]] void report_bad_state(const MaterialCells& cells);
+  // The signal rate of the given piston inflow states (sides without one: none).
+  double piston_inflow_rate(const std::array<double, 6>& density, const std::array<double, 6>& energy) const;
   // "patch G cell (i,j,k) at x=(x, y) m" for a local pack index, for error messages.
   std::string cell_location(int p, int k, int j, int i) const;
   [[noreturn]] void report_chemistry_failure(const ChemistryStepReport& r, double dt);
@@ -52,6 +60,7 @@ class HydroSolver {
   // The signal rate (1/s) of the states pistons push in, which the time step must cover from
   // the first step on, before any interior cell holds them.
   double inflow_rate_ = 0;
+  RealView1 own_inflow_;  // set_piston_inflow's states as the ghost map holds them; empty: the mesh's
   StatePacks state_;
   Pack5 u0_, du_;
   Pack4 temperature_;  // cell temperatures for conduction and the melt switch

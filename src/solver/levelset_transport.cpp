@@ -6,6 +6,7 @@
 #include "levelset/levelset_advection.hpp"
 #include "levelset/reinitialization.hpp"
 #include "mesh/halo_plan.hpp"
+#include "mesh/patch_corners.hpp"
 #include "update/rk3_stage.hpp"
 
 namespace pbxshock {
@@ -19,15 +20,10 @@ LevelsetTransport::LevelsetTransport(Mesh& mesh, int count, const LevelsetSettin
   start_ = alloc("levelsets_stage_start");
   rate_ = alloc("levelsets_rate");
   phi0_ = alloc("levelsets_before_reinit");
-  x0_ = RealView2("levelset_patch_corners", np, 3);
-  auto hx0 = Kokkos::create_mirror_view(x0_);
+  x0_ = patch_corners(mesh);
   h_ = 1e300;
   for (int p = 0; p < np; ++p)
-    for (int d = 0; d < 3; ++d) {
-      hx0(p, d) = mesh.geometry(p).x0[d];
-      if (d < s.dim) h_ = std::min(h_, mesh.geometry(p).dx[d]);
-    }
-  Kokkos::deep_copy(x0_, hx0);
+    for (int d = 0; d < s.dim; ++d) h_ = std::min(h_, mesh.geometry(p).dx[d]);
   band_ = settings.band_cells * h_;
 }
 

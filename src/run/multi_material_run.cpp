@@ -1,0 +1,183 @@
+// Several materials on one mesh: setup from the deck (packs, levelsets, far states), the
+// composite outputs and per-material diagnostics.
+#include "run/multi_material_run.hpp"
+
+#include <mpi.h>
+
+#include <stdexcept>
+
+#include "core/error.hpp"
+#include "geometry/composite_boundary.hpp"
+#include "geometry/device_shape.hpp"
+#include "ic/set_initial_state.hpp"
+#include "levelset/non_penetration.hpp"
+#include "mesh/patch_corners.hpp"
+#include "reduce/reaction_totals.hpp"
+#include "reduce/totals.hpp"
+
+namespace pbxshock {
+
+namespace {
+
+// The state a material's cells far outside it hold: its initial state (the first of a
+// region-wise condition) brought to rest, because the levelset band beyond the ghost band
+// moves with the velocity those cells carry.
+std::vector<Real> far_state(const MaterialSetup& m) {
+  FlowState s = m.initial.state[0];
+  for (double& u : s.u) u = 0;
+  std::vector<Real> q(m.model.vars.nvar);
+  initial_conserved(m.model, s, q.data());
+  return q;
+}
+
+}  // namespace
+
+VarLayout halo_layout(const RunConfig& config) {
+  if (config.materials.empty()) return config.material.vars;
+  VarLayout widest = config.materials[0].model.vars;
+  for (const auto& m : config.materials)
+    if (m.model.vars.nvar > widest.nvar) widest = m.model.vars;
+  return widest;
+}
+
+MultiMaterialRun::MultiMaterialRun(const RunConfig& config, Mesh& mesh) : config_(config), mesh_(mesh) {
+  std::vector<GhostFluidMaterial> materials;
+  for (int m = 0; m < int(config.materials.size()); ++m) {
+    GhostFluidMaterial g{config.materials[m].model, far_state(config.materials[m])};
+    // A piston pushes its own material's shocked state; the other packs extend their far
+    // state there (zero gradient), in their own EOS.
+    g.own_inflow = true;
+    for (int side = 0; side < 6; ++side)
+      if (config.piston_material[side] == m) {
+        g.inflow_density[side] = config.boundaries.inflow_density[side];
+        g.inflow_energy[side] = config.boundaries.inflow_energy[side];
+      }
+    materials.push_back(g);
+  }
+  GhostFluidSettings settings;
+  settings.cfl = config.time.cfl;
+  settings.max_dt = config.time.max_dt;
+  settings.levelset.band_cells = config.levelsets.band_cells;
+  settings.levelset.reinit_cfl = config.levelsets.reinit_cfl;
+  settings.levelset.reinit_iterations = config.levelsets.reinit_iterations;
+  settings.reinit_interval = config.levelsets.reinit_interval;
+  try {
+    solver_ = std::make_unique<GhostFluidSolver>(mesh, materials, config.scheme, settings);
+  } catch (const std::invalid_argument& e) {
+    // The deck reader checks the mesh; what is left is a material's own state.
+    throw InputError(std::string("Materials: ") + e.what());
+  }
+
+  const int nmat = solver_->count();
+  for (int m = 0; m < nmat; ++m) material_fields_.push_back(output_fields(config.materials[m].model));
+  std::vector<std::vector<int>> map;
+  field_list_ = composite_field_list(material_fields_, map);
+  const int ncomposite = int(field_list_.size());
+  field_list_.push_back({"material", ""});
+  composite_map_ = IntView2("composite_field_map", nmat, ncomposite);
+  auto hmap = Kokkos::create_mirror(composite_map_);
+  for (int m = 0; m < nmat; ++m)
+    for (int c = 0; c < ncomposite; ++c) hmap(m, c) = map[m][c];
+  Kokkos::deep_copy(composite_map_, hmap);
+
+  const auto& s = mesh.shape();
+  per_material_.count = nmat;
+  for (int m = 0; m < nmat; ++m)
+    per_material_.fields[m] = Pack5(config.materials[m].name + "_output_fields", mesh.num_local(),
+                                    int(material_fields_[m].size()), s.total(2), s.total(1), s.total(0));
+  composite_ = Pack5("output_fields", mesh.num_local(), int(field_list_.size()), s.total(2), s.total(1), s.total(0));
+}
+
+void MultiMaterialRun::set_initial_state() {
+  const RealView2 x0 = patch_corners(mesh_);
+  const MeshSpec& spec = mesh_.spec();
+  const Real lo[2] = {Real(spec.lo[0]), Real(spec.lo[1])}, hi[2] = {Real(spec.hi[0]), Real(spec.hi[1])};
+  auto& levelsets = solver_->levelsets();
+  for (int m = 0; m < solver_->count(); ++m) {
+    const MaterialSetup& mat = config_.materials[m];
+    pbxshock::set_initial_state(mat.initial, mat.model, mesh_.shape(), x0, mesh_.dx(), solver_->conserved(m));
+    levelsets.fill(m, to_device(shape_levelset(config_.geometry, mat.region, lo, hi)));
+  }
+  // The material listed first keeps an overlap; the cut levelsets become signed distances again.
+  subtract_earlier_levelsets(mesh_.shape(), levelsets.phi());
+  levelsets.fill_ghosts();
+  for (int m = 0; m < solver_->count(); ++m) levelsets.reinitialize(m);
+  solver_->fill_ghosts();
+}
+
+std::vector<PackField> MultiMaterialRun::compute_output_fields() {
+  const int nmat = solver_->count();
+  for (int m = 0; m < nmat; ++m)
+    pbxshock::compute_output_fields(solver_->material(m), mesh_.shape(), solver_->conserved(m), per_material_.fields[m]);
+  const int id_field = int(field_list_.size()) - 1;
+  compose_output_fields(mesh_.shape(), solver_->levelsets().phi(), per_material_, composite_map_, composite_, id_field,
+                        config_.output.material_fields);
+  std::vector<PackField> out;
+  for (int f = 0; f < int(field_list_.size()); ++f) out.push_back({field_list_[f].name, composite_, f});
+  for (int m = 0; m < nmat; ++m) out.push_back({"levelset_" + config_.materials[m].name, solver_->levelsets().phi(), m});
+  if (config_.output.material_fields)
+    for (int m = 0; m < nmat; ++m)
+      for (int f = 0; f < int(material_fields_[m].size()); ++f)
+        out.push_back({config_.materials[m].name + "_" + material_fields_[m][f].name, per_material_.fields[m], f});
+  return out;
+}
+
+void MultiMaterialRun::sample_cells(const IntView2& cells, const RealView2& values) {
+  const int nmat = solver_->count();
+  std::vector<RealView2> each(nmat);
+  for (int m = 0; m < nmat; ++m) {
+    each[m] = RealView2("probe_material_values", cells.extent(0), material_fields_[m].size());
+    gather_output_fields(solver_->material(m), solver_->conserved(m), cells, each[m]);
+  }
+  compose_sampled_fields(solver_->levelsets().phi(), nmat, cells, each.data(), composite_map_, values);
+}
+
+std::vector<std::string> MultiMaterialRun::history_columns() const {
+  std::vector<std::string> c = {"mass", "momentum_x", "momentum_y", "momentum_z", "energy", "final_gas_mass",
+                                "max_temperature"};
+  for (const auto& m : config_.materials) c.push_back("mass_" + m.name);
+  return c;
+}
+
+std::vector<double> MultiMaterialRun::history_values() {
+  // Each material over its own cells: the sums are the composite state's totals.
+  const int nmat = solver_->count();
+  const Pack5 phi = solver_->levelsets().phi();
+  std::vector<double> local(cons::count + 1 + nmat, 0.0), total(local.size(), 0.0);
+  double local_max_T = 0, max_T = 0;
+  for (int m = 0; m < nmat; ++m) {
+    const ConservedTotals t = conserved_totals(mesh_.shape(), solver_->conserved(m), mesh_.cell_volume(), phi, m);
+    for (int v = 0; v < cons::count; ++v) local[v] += t[v];
+    local[cons::count + 1 + m] = t[cons::density];
+    const ReactionTotals r =
+        reaction_totals(solver_->material(m), mesh_.shape(), solver_->conserved(m), mesh_.cell_volume(), phi, m);
+    local[cons::count] += r.final_gas_mass;  // F(t): rho Y4 over the reactive materials
+    local_max_T = std::max(local_max_T, double(r.max_temperature));
+  }
+  MPI_Reduce(local.data(), total.data(), int(total.size()), MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
+  MPI_Reduce(&local_max_T, &max_T, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+  std::vector<double> v(total.begin(), total.begin() + cons::count + 1);
+  v.push_back(max_T);
+  v.insert(v.end(), total.begin() + cons::count + 1, total.end());
+  return v;
+}
+
+std::vector<PackField> MultiMaterialRun::checkpoint_fields() {
+  std::vector<PackField> f;
+  for (int m = 0; m < solver_->count(); ++m) {
+    const std::string& name = config_.materials[m].name;
+    for (auto& field : conserved_checkpoint_fields(solver_->conserved(m), name + "_")) f.push_back(field);
+    f.push_back({"levelset_" + name, solver_->levelsets().phi(), m});
+  }
+  return f;
+}
+
+void MultiMaterialRun::restarted(const RunClock& clock) {
+  // The checkpoint holds interior cells: halos and ghost bands are rebuilt from them exactly as
+  // the step that wrote it rebuilt them, and the reinitialization schedule continues.
+  solver_->set_steps(clock.step);
+  solver_->levelsets().fill_ghosts();
+  solver_->fill_ghosts();
+}
+
+}  // namespace pbxshock

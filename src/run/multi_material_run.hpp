@@ -1,0 +1,51 @@
+// The physics of a run with several materials and void on one mesh (a `Materials` deck,
+// issue 9): the ghost-fluid solver, its levelsets built from the Geometry shapes, each
+// material's initial state from its own Initial Condition, and the outputs of several
+// materials: composite fields (each cell its material's value), the `material` id, every
+// levelset, optionally every material's own fields, per-material masses in the history, and
+// checkpoints of every pack and levelset.
+#pragma once
+#include <memory>
+
+#include "run/run_config.hpp"
+#include "run/run_model.hpp"
+#include "output/composite_fields.hpp"
+#include "solver/ghost_fluid_solver.hpp"
+
+namespace pbxshock {
+
+class MultiMaterialRun : public RunModel {
+ public:
+  // Throws InputError where the solver cannot take the deck (a far state outside an EOS).
+  MultiMaterialRun(const RunConfig& config, Mesh& mesh);
+
+  void set_initial_state() override;
+  double stable_dt() override { return solver_->stable_dt(); }
+  void step(double dt) override { solver_->step(dt); }
+  const std::vector<OutputField>& field_list() const override { return field_list_; }
+  std::vector<PackField> compute_output_fields() override;
+  Pack5 output_field_pack() const override { return composite_; }
+  void sample_cells(const IntView2& cells, const RealView2& values) override;
+  std::vector<std::string> history_columns() const override;
+  std::vector<double> history_values() override;
+  std::vector<PackField> checkpoint_fields() override;
+  void restarted(const RunClock& clock) override;
+
+  GhostFluidSolver& solver() { return *solver_; }
+
+ private:
+  const RunConfig& config_;
+  Mesh& mesh_;
+  std::unique_ptr<GhostFluidSolver> solver_;
+  std::vector<std::vector<OutputField>> material_fields_;  // each material's own list
+  std::vector<OutputField> field_list_;                    // composite fields, then `material`
+  IntView2 composite_map_;                                 // (material, composite field)
+  MaterialFieldPacks per_material_;
+  Pack5 composite_;
+};
+
+// The layout the mesh's halo exchange must move: the widest material's (several materials),
+// or the one material's.
+VarLayout halo_layout(const RunConfig& config);
+
+}  // namespace pbxshock

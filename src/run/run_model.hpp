@@ -1,0 +1,47 @@
+// What the time loop (run/simulation.hpp) needs of a run's physics, whichever solver carries
+// it: one material filling the domain (run/single_material_run.hpp) or several materials and
+// void on one mesh, coupled by the ghost-fluid method (run/multi_material_run.hpp). The loop
+// owns the clock, the output schedule and the files; a RunModel owns the state, steps it, and
+// says what the field dumps, history, probes and checkpoints read of it.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "io/checkpoint.hpp"
+#include "io/hdf5_patch_file.hpp"
+#include "output/derived_fields.hpp"
+
+namespace pbxshock {
+
+class RunModel {
+ public:
+  virtual ~RunModel() = default;
+
+  // The initial state from the deck (before the first step of a run that is not a restart).
+  virtual void set_initial_state() = 0;
+  // Largest stable dt over all ranks (collective); throws RunError at a non-physical state.
+  virtual double stable_dt() = 0;
+  virtual void step(double dt) = 0;
+
+  // The fields a probe samples and a test reads by name (composite fields with several
+  // materials), in the order of output_field_pack()'s first entries.
+  virtual const std::vector<OutputField>& field_list() const = 0;
+  // Computes the output fields now and returns every dataset a field dump writes (the
+  // field_list() ones first, then any others: levelsets, per-material fields).
+  virtual std::vector<PackField> compute_output_fields() = 0;
+  // The pack compute_output_fields() wrote field_list() into: (patch, field, k, j, i).
+  virtual Pack5 output_field_pack() const = 0;
+  // Probe sampling: values (n, field_list().size()) at cells (n, 4) = (local patch, k, j, i).
+  virtual void sample_cells(const IntView2& cells, const RealView2& values) = 0;
+
+  // History columns after step,time,dt, and their values (collective; valid on rank 0).
+  virtual std::vector<std::string> history_columns() const = 0;
+  virtual std::vector<double> history_values() = 0;
+
+  // Every dataset a checkpoint holds (state and levelsets, bit for bit), and what a restart
+  // does once they are read: ghosts refilled, counters set to the checkpoint's step.
+  virtual std::vector<PackField> checkpoint_fields() = 0;
+  virtual void restarted(const RunClock& clock) = 0;
+};
+
+}  // namespace pbxshock

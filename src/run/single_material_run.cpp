@@ -1,0 +1,56 @@
+// One material filling the domain: the HydroSolver and what the outputs read of its pack.
+#include "run/single_material_run.hpp"
+
+#include <mpi.h>
+
+#include "ic/set_initial_state.hpp"
+#include "reduce/reaction_totals.hpp"
+#include "reduce/totals.hpp"
+#include "mesh/patch_corners.hpp"
+
+namespace pbxshock {
+
+SingleMaterialRun::SingleMaterialRun(const RunConfig& config, Mesh& mesh)
+    : config_(config),
+      mesh_(mesh),
+      solver_(mesh, config.material, config.scheme, config.time.cfl, config.time.max_dt),
+      field_list_(output_fields(config.material)) {
+  const auto& s = mesh.shape();
+  output_fields_ = Pack5("output_fields", mesh.num_local(), int(field_list_.size()), s.total(2), s.total(1), s.total(0));
+}
+
+void SingleMaterialRun::set_initial_state() {
+  pbxshock::set_initial_state(config_.initial, config_.material, mesh_.shape(), patch_corners(mesh_), mesh_.dx(), solver_.conserved());
+}
+
+std::vector<PackField> SingleMaterialRun::compute_output_fields() {
+  pbxshock::compute_output_fields(config_.material, mesh_.shape(), solver_.conserved(), output_fields_);
+  std::vector<PackField> fields;
+  for (int f = 0; f < int(field_list_.size()); ++f) fields.push_back({field_list_[f].name, output_fields_, f});
+  return fields;
+}
+
+void SingleMaterialRun::sample_cells(const IntView2& cells, const RealView2& values) {
+  gather_output_fields(config_.material, solver_.conserved(), cells, values);
+}
+
+std::vector<std::string> SingleMaterialRun::history_columns() const {
+  return {"mass", "momentum_x", "momentum_y", "momentum_z", "energy", "final_gas_mass", "max_temperature"};
+}
+
+std::vector<double> SingleMaterialRun::history_values() {
+  ConservedTotals local = conserved_totals(mesh_.shape(), solver_.conserved(), mesh_.cell_volume()), total{};
+  MPI_Reduce(local.data(), total.data(), int(total.size()), MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
+  const ReactionTotals r = reaction_totals(config_.material, mesh_.shape(), solver_.conserved(), mesh_.cell_volume());
+  double final_gas = 0, max_T = 0;
+  MPI_Reduce(&r.final_gas_mass, &final_gas, 1, MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
+  MPI_Reduce(&r.max_temperature, &max_T, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+  std::vector<double> v(total.begin(), total.end());
+  v.push_back(final_gas);
+  v.push_back(max_T);
+  return v;
+}
+
+std::vector<PackField> SingleMaterialRun::checkpoint_fields() { return conserved_checkpoint_fields(solver_.conserved()); }
+
+}  // namespace pbxshock
