@@ -24,6 +24,10 @@ set(PBX_FUZZ_SANITIZERS -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefi
 file(GLOB PBX_KERNEL_SOURCES CONFIGURE_DEPENDS ${PBX_ROOT}/kernels/*/*.cpp)
 file(GLOB PBX_HOST_SOURCES CONFIGURE_DEPENDS ${PBX_ROOT}/src/*/*.cpp)
 
+# As in the top-level CMakeLists.txt: where io/run_plots.cpp finds the plotting scripts.
+set_source_files_properties(${PBX_ROOT}/src/io/run_plots.cpp PROPERTIES
+  COMPILE_DEFINITIONS "PBX_SCRIPTS_DIR=\"${PBX_ROOT}/scripts\"")
+
 add_library(pbx_fuzz_deps INTERFACE)
 target_include_directories(pbx_fuzz_deps INTERFACE ${PBX_ROOT}/kernels ${PBX_ROOT}/src)
 target_include_directories(pbx_fuzz_deps SYSTEM INTERFACE ${Tpetra_INCLUDE_DIRS} ${Tpetra_TPL_INCLUDE_DIRS})
