@@ -28,7 +28,7 @@ std::vector<OutputField> composite_field_list(const std::vector<std::vector<Outp
 
 void compose_output_fields(const PatchShape& shape, const Pack5& phi, const MaterialFieldPacks& per_material,
                            const IntView2& map, const Pack5& out, int id_field, bool mask_per_material) {
-  const MaterialFieldPacks packs = per_material;
+  const MaterialFieldPacks packs = per_material;  // the lambda's by-value copy of the views
   const int count = packs.count, ncomposite = int(map.extent(1));
   const Real nan = std::numeric_limits<Real>::quiet_NaN();
   par_for("compose_output_fields", interior_box(int(out.extent(0)), shape), KOKKOS_LAMBDA(int p, int k, int j, int i) {

@@ -133,8 +133,7 @@ void MultiMaterialRun::sample_cells(const IntView2& cells, const RealView2& valu
 }
 
 std::vector<std::string> MultiMaterialRun::history_columns() const {
-  std::vector<std::string> c = {"mass", "momentum_x", "momentum_y", "momentum_z", "energy", "final_gas_mass",
-                                "max_temperature"};
+  std::vector<std::string> c = common_history_columns();
   for (const auto& m : config_.materials) c.push_back("mass_" + m.name);
   return c;
 }

@@ -13,6 +13,12 @@
 
 namespace pbxshock {
 
+// The history columns every run has, after step,time,dt: integrals over the domain (every
+// material's own cells), F(t) and the hottest cell. A RunModel may add its own after them.
+inline std::vector<std::string> common_history_columns() {
+  return {"mass", "momentum_x", "momentum_y", "momentum_z", "energy", "final_gas_mass", "max_temperature"};
+}
+
 class RunModel {
  public:
   virtual ~RunModel() = default;

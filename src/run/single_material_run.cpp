@@ -34,9 +34,7 @@ void SingleMaterialRun::sample_cells(const IntView2& cells, const RealView2& val
   gather_output_fields(config_.material, solver_.conserved(), cells, values);
 }
 
-std::vector<std::string> SingleMaterialRun::history_columns() const {
-  return {"mass", "momentum_x", "momentum_y", "momentum_z", "energy", "final_gas_mass", "max_temperature"};
-}
+std::vector<std::string> SingleMaterialRun::history_columns() const { return common_history_columns(); }
 
 std::vector<double> SingleMaterialRun::history_values() {
   ConservedTotals local = conserved_totals(mesh_.shape(), solver_.conserved(), mesh_.cell_volume()), total{};
