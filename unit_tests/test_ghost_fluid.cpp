@@ -18,9 +18,11 @@
 #include "ic/set_initial_state.hpp"
 #include "run/piston_inflow.hpp"
 #include "solver/ghost_fluid_solver.hpp"
+#include "ghost_fluid_tube.hpp"
 #include "material_fixtures.hpp"
 
 using namespace pbxshock;
+using namespace testing_helpers;
 
 namespace {
 struct Gas {
@@ -61,165 +63,6 @@ MaterialModel gas_model(const Gas& g) {
   return m;
 }
 
-// The centre of cell i (pack index) of local patch p along x, from its global index, so the
-// value does not depend on how the line is cut into patches.
-double cell_centre(const Mesh& mesh, int p, int i) {
-  const auto& g = mesh.geometry(p);
-  const long first = std::lround((g.x0[0] - mesh.spec().lo[0]) / g.dx[0]);
-  return mesh.spec().lo[0] + (first + i - mesh.shape().ng[0] + 0.5) * g.dx[0];
-}
-
-// A cell of the composite solution: the state of the material whose levelset is largest.
-struct Sample {
-  double x, p, u, rho;
-  double material;    // index; -1: void (a double, so a sample is six doubles to gather)
-  double sigma_xx;    // normal stress along the tube, tension positive (-p + S_xx)
-};
-
-// gather: the patches are split over the ranks, so every rank's cells are gathered.
-std::vector<Sample> composite_line(GhostFluidSolver& solver, Mesh& mesh, bool gather) {
-  const auto& s = mesh.shape();
-  auto phi = Kokkos::create_mirror(solver.levelsets().phi());
-  Kokkos::deep_copy(phi, solver.levelsets().phi());
-  std::vector<decltype(phi)> u;
-  for (int m = 0; m < solver.count(); ++m) {
-    u.push_back(Kokkos::create_mirror(solver.conserved(m)));
-    Kokkos::deep_copy(u.back(), solver.conserved(m));
-  }
-  std::vector<Sample> line;
-  const int j = s.begin(1) + s.n[1] / 2;
-  for (int p = 0; p < mesh.num_local(); ++p)
-    for (int i = s.begin(0); i < s.end(0); ++i) {
-      int m = 0;
-      for (int c = 1; c < solver.count(); ++c)
-        if (phi(p, c, 0, j, i) > phi(p, m, 0, j, i)) m = c;
-      const double x = cell_centre(mesh, p, i);
-      if (!(phi(p, m, 0, j, i) >= 0)) {
-        line.push_back({x, 0, 0, 0, -1, 0});
-        continue;
-      }
-      Real q[max_flux_variables];
-      for (int v = 0; v < solver.material(m).vars.nvar; ++v) q[v] = u[m](p, v, 0, j, i);
-      const Primitive w = primitive_from_conserved(flux_model(solver.material(m)), q);
-      line.push_back({x, w.p, w.u[0], w.rho, double(m), -w.p + w.S[0]});
-    }
-  // Every rank's cells, on every rank (plain doubles: the samples are six of them).
-  static_assert(sizeof(Sample) == 6 * sizeof(double), "Sample is gathered as six doubles");
-  int nranks = 1;
-  if (gather) MPI_Comm_size(MPI_COMM_WORLD, &nranks);
-  if (nranks == 1) {
-    std::sort(line.begin(), line.end(), [](const Sample& a, const Sample& b) { return a.x < b.x; });
-    return line;
-  }
-  const int mine = int(line.size() * 6);
-  std::vector<int> counts(nranks), offsets(nranks, 0);
-  MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  for (int r = 1; r < nranks; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<Sample> all((offsets.back() + counts.back()) / 6);
-  MPI_Allgatherv(line.data(), mine, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
-  std::sort(all.begin(), all.end(), [](const Sample& a, const Sample& b) { return a.x < b.x; });
-  return all;
-}
-
-// A 1D problem on a 2D mesh one patch (6 cells) high and 8 patches long over [0, length]:
-// material 0 at x < split, material 1 (or void, with one material) beyond, each pack holding
-// its far state everywhere except material 0's state `behind` at x < behind_x.
-struct Tube {
-  std::vector<GhostFluidMaterial> materials;
-  double length = 1, split = 0.7, t_end = 0;
-  int cells = 400;
-  BoundaryConditions bc;
-  std::vector<Real> behind;
-  double behind_x = -1;
-  bool distributed = true;  // patches split over MPI_COMM_WORLD's ranks; false: every rank holds all
-  int patches = 8;          // along x
-};
-
-struct TubeResult {
-  std::vector<Sample> line;
-  double interface_x = 0;
-  long steps = 0;
-  double mass_before[2] = {0, 0}, mass_after[2] = {0, 0};  // per unit cross-section, kg/m^2
-};
-
-// Each material's mass per unit cross-section along the line: its density over its cells.
-void line_masses(const std::vector<Sample>& line, double dx, double* mass) {
-  mass[0] = mass[1] = 0;
-  for (const auto& c : line)
-    if (c.material >= 0) mass[int(c.material)] += c.rho * dx;
-}
-
-TubeResult run_tube(const Tube& tube) {
-  MeshSpec spec;
-  spec.dim = 2;
-  spec.cells = {tube.cells, 6, 1};
-  spec.patch_cells = {tube.cells / tube.patches, 6, 1};
-  spec.hi = {tube.length, 6 * tube.length / tube.cells, 1.0};
-  spec.ghost_layers = gfm_ghost_layers;
-  VarLayout widest = tube.materials[0].model.vars;
-  for (const auto& m : tube.materials)
-    if (m.model.vars.nvar > widest.nvar) widest = m.model.vars;
-  int rank = 0, nranks = 1;
-  if (tube.distributed) {
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &nranks);
-  }
-  Mesh mesh(spec, tube.bc, rank, nranks, widest);
-  GhostFluidSettings settings;
-  settings.cfl = 0.5;
-  settings.levelset.band_cells = 8;
-  GhostFluidSolver solver(mesh, tube.materials, SchemeParams(), settings);
-  const auto& s = mesh.shape();
-  const double band = solver.levelsets().band();
-  auto phi = Kokkos::create_mirror(solver.levelsets().phi());
-  for (int p = 0; p < mesh.num_local(); ++p)
-    for (int j = 0; j < s.total(1); ++j)
-      for (int i = 0; i < s.total(0); ++i) {
-        const double x = cell_centre(mesh, p, i);
-        phi(p, 0, 0, j, i) = std::clamp(tube.split - x, -band, band);
-        if (solver.count() > 1) phi(p, 1, 0, j, i) = std::clamp(x - tube.split, -band, band);
-      }
-  Kokkos::deep_copy(solver.levelsets().phi(), phi);
-  for (int m = 0; m < solver.count(); ++m) {
-    auto u = Kokkos::create_mirror(solver.conserved(m));
-    const auto& far = tube.materials[m].far_state;
-    for (int p = 0; p < mesh.num_local(); ++p)
-      for (int v = 0; v < int(far.size()); ++v)
-        for (int j = 0; j < s.total(1); ++j)
-          for (int i = 0; i < s.total(0); ++i) {
-            const double x = cell_centre(mesh, p, i);
-            u(p, v, 0, j, i) = m == 0 && x < tube.behind_x ? tube.behind[v] : far[v];
-          }
-    Kokkos::deep_copy(solver.conserved(m), u);
-  }
-  solver.fill_ghosts();
-  TubeResult r;
-  const double dx = tube.length / tube.cells;
-  line_masses(composite_line(solver, mesh, tube.distributed), dx, r.mass_before);
-  double t = 0;
-  while (t < tube.t_end) {
-    const double dt = std::min(solver.stable_dt(), tube.t_end - t);
-    solver.step(dt);
-    t += dt;
-  }
-  r.line = composite_line(solver, mesh, tube.distributed);
-  line_masses(r.line, dx, r.mass_after);
-  r.steps = solver.steps();
-  for (size_t n = 1; n < r.line.size(); ++n)
-    if (r.line[n - 1].material == 0 && r.line[n].material != 0) r.interface_x = 0.5 * (r.line[n - 1].x + r.line[n].x);
-  return r;
-}
-
-// The conserved state at rest with density rho and pressure p.
-std::vector<Real> at_rest(const MaterialModel& m, double rho, double p) {
-  FlowState f;
-  f.rho = rho;
-  f.p = p;
-  std::vector<Real> q(m.vars.nvar, 0.0);
-  q[cons::density] = rho;
-  q[cons::energy] = rho * initial_specific_energy(m, f);
-  return q;
-}
 }  // namespace
 
 // Star pressure and velocity within 1 % of the exact solution (the issue's bound), averaged over
@@ -305,13 +148,6 @@ ShockedState shock_with_jump(const EosParams& eos, double rho0, double e0, doubl
     (std::sqrt(std::max(s.p - p0, 0.0) * mid / rho0) > du ? hi : lo) = mid;
   }
   return state(0.5 * (lo + hi));
-}
-
-MaterialModel fluid_model(const EosParams& eos) {
-  MaterialModel m;
-  m.eos = eos;
-  m.vars = make_layout(2, 0, false);
-  return m;
 }
 
 struct ImpedanceCase {
@@ -404,78 +240,6 @@ TEST_P(PlanarBinderToHmx, TransmittedAndReflectedStatesMatchTheImpedanceMatch) {
 
 INSTANTIATE_TEST_SUITE_P(Pistons, PlanarBinderToHmx, ::testing::Values(ImpedanceCase{1500}, ImpedanceCase{2500}),
                          [](const auto& info) { return "Up" + std::to_string(int(info.param.up)); });
-
-namespace {
-// HMX, elastic (G 10 GPa; yield 260 MPa, far above these waves) with its Birch-Murnaghan EOS,
-// and the conserved state behind a right-running elastic wave of particle velocity up into it
-// at rest: from linear elasticity in uniaxial strain (compression delta = up / c_L),
-//   rho = rho0 (1 + delta), p = K delta, S_xx = -4 G delta / 3, S_yy = S_zz = 2 G delta / 3,
-// so sigma_xx = -(K + 4G/3) delta = -Z up with Z = rho0 c_L and c_L^2 = K/rho0 + 4G/(3 rho0).
-struct ElasticHmx {
-  MaterialModel model = testing_helpers::hmx_elastic_plastic();
-  double rho0 = 1900, e0 = 0, K = 0, G = 10e9, c_L = 0, Z = 0;
-  ElasticHmx() {
-    FlowState rest;
-    rest.rho = rho0;
-    rest.p = 0;
-    e0 = initial_specific_energy(model, rest);
-    K = rho0 * eos_sound_speed_sq(model.eos, rho0, e0);
-    c_L = std::sqrt((K + 4 * G / 3) / rho0);
-    Z = rho0 * c_L;
-  }
-  std::vector<Real> at_rest() const {
-    std::vector<Real> q(model.vars.nvar, 0.0);
-    q[cons::density] = rho0;
-    q[cons::energy] = rho0 * e0;
-    return q;
-  }
-  std::vector<Real> behind_wave(double up) const {
-    const double delta = up / c_L, rho = rho0 * (1 + delta), p = K * delta;
-    const EosForm f = eos_form(model.eos, rho);
-    const double e = (p - f.curve.a) / f.curve.b;
-    std::vector<Real> q(model.vars.nvar, 0.0);
-    q[cons::density] = rho;
-    q[cons::mom_x] = rho * up;
-    q[cons::energy] = rho * e + 0.5 * rho * up * up;
-    const double s_xx = -4 * G * delta / 3, s_side = 2 * G * delta / 3;
-    q[model.vars.stress(0, 0)] = rho * s_xx;
-    q[model.vars.stress(0, 1)] = rho * s_side;
-    q[model.vars.stress(0, 2)] = rho * s_side;
-    return q;
-  }
-};
-
-// Means of sigma_xx and u over material m's cells with x in (a, b).
-struct Plateau {
-  double sigma = 0, u = 0, n = 0;
-};
-Plateau plateau(const TubeResult& r, int m, double a, double b) {
-  Plateau out;
-  for (const auto& c : r.line)
-    if (c.material == m && c.x > a && c.x < b) {
-      out.sigma += c.sigma_xx;
-      out.u += c.u;
-      out.n += 1;
-    }
-  if (out.n > 0) {
-    out.sigma /= out.n;
-    out.u /= out.n;
-  }
-  return out;
-}
-
-// A tube of 1 mm, 200 cells, with HMX at x < 0.5 mm and the wave of 1 m/s behind x = 0.2 mm.
-Tube elastic_wave_tube(const ElasticHmx& hmx, double up) {
-  Tube tube;
-  tube.length = 1e-3;
-  tube.split = 0.5e-3;
-  tube.behind_x = 0.2e-3;
-  tube.cells = 200;
-  tube.behind = hmx.behind_wave(up);
-  tube.materials = {{hmx.model, hmx.at_rest()}};
-  return tube;
-}
-}  // namespace
 
 // Issue 9: an elastic wave (up = 1 m/s, sigma_i = -Z_a up) in HMX crosses its bonded interface
 // with Estane. The acoustic coefficients: reflected amplitude R sigma_i and transmitted T

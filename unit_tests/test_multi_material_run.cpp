@@ -99,7 +99,7 @@ TEST(MultiMaterialRun, OutputsHoldEveryMaterialAndTheMassesAddUp) {
     const std::string fields = dir + "/fields_000001.h5";
     for (const char* name : {"density", "pressure", "temperature", "velocity_x", "velocity_y", "von_mises_stress",
                              "material", "levelset_hmx", "levelset_estane", "levelset_gas", "hmx_pressure",
-                             "estane_von_mises_stress", "gas_density", "mass_fraction_final_gases"})
+                             "estane_von_mises_stress", "gas_density", "mass_fraction_final_gases", "debonded"})
       EXPECT_TRUE(has_dataset(fields, name)) << name;
     EXPECT_FALSE(has_dataset(fields, "hmx_velocity_z"));  // zero in 2D, not written
     // The probe samples the composite fields and the material id along x = 50 um.
@@ -127,7 +127,8 @@ TEST(MultiMaterialRun, OutputsHoldEveryMaterialAndTheMassesAddUp) {
   std::ifstream history(dir + "/history.csv");
   std::string header;
   std::getline(history, header);
-  EXPECT_NE(header.find("final_gas_mass,max_temperature,mass_hmx,mass_estane,mass_gas"), std::string::npos) << header;
+  EXPECT_NE(header.find("final_gas_mass,max_temperature,mass_hmx,mass_estane,mass_gas,debonded_length"), std::string::npos)
+      << header;
   ASSERT_EQ(rows.size(), 31u);
   const double dx = 3.125e-6;
   const double bound[3] = {1900 * dx * 162.8e-6, 1190 * dx * 100e-6, 1.2 * dx * 62.8e-6};
@@ -135,7 +136,9 @@ TEST(MultiMaterialRun, OutputsHoldEveryMaterialAndTheMassesAddUp) {
     std::printf("[ measured ] material %d: mass drift %.3e of bound %.3e (%.3f %% of its mass)\n", m,
                 rows.back()[10 + m] - rows[0][10 + m], bound[m], 100 * (rows.back()[10 + m] / rows[0][10 + m] - 1));
   for (const auto& r : rows) {
-    ASSERT_EQ(r.size(), 13u);
+    ASSERT_EQ(r.size(), 14u);
+    // The binder strikes the crystal: a compression, which debonds nothing.
+    EXPECT_EQ(r[13], 0) << "step " << r[0];
     EXPECT_NEAR(r[3], r[10] + r[11] + r[12], 1e-12 * r[3]) << "step " << r[0];
     for (int m = 0; m < 3; ++m) EXPECT_LT(std::fabs(r[10 + m] - rows[0][10 + m]), bound[m]) << "material " << m << " step " << r[0];
   }

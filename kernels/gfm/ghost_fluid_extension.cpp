@@ -3,6 +3,7 @@
 
 #include "gfm/exact_interface_riemann.hpp"
 #include "gfm/interface_riemann.hpp"
+#include "gfm/interface_laws.hpp"
 #include "gfm/probe_interpolation.hpp"
 #include "strength/strength_model.hpp"
 
@@ -56,8 +57,10 @@ KOKKOS_INLINE_FUNCTION bool usable(const Primitive& w) { return w.rho > 0 && w.c
 }  // namespace
 
 void extend_ghost_states(const PatchShape& shape, const RealView2& dx, const Pack5& phi,
-                         const GhostFluidMaterials& materials, int m, const GhostBand& band) {
+                         const GhostFluidMaterials& materials, int m, const GhostBand& band,
+                         const InterfaceLaws& interface_laws) {
   const GhostFluidMaterials mats = materials;
+  const InterfaceLaws laws = interface_laws;
   const Pack5 um = mats.u[m];
   const FluxModel fm = mats.model[m];
   const int nvar = fm.vars.nvar, dim = shape.dim;
@@ -105,7 +108,9 @@ void extend_ghost_states(const PatchShape& shape, const RealView2& dx, const Pac
     }
     // The interface state: against void (or sides that separate) the acoustic release to zero
     // traction; between fluids the exact Riemann problem; with a solid on either side the
-    // acoustic contact of the elastic impedances rho c_L.
+    // acoustic contact of the elastic impedances rho c_L. Whether the contact holds is the
+    // pair's law (interface_laws.hpp): a bonded point carries tension up to its strength and
+    // debonds beyond it; an unbonded one only touches and pushes.
     const Real impedance_a = a.w.rho * math::sqrt(a.w.c2);
     InterfaceState star = acoustic_free_surface(InterfaceSide{a.un, a.sigma_nn, impedance_a});
     Real rho = 0;  // set by the exact solver; else the acoustic estimate below
@@ -121,22 +126,30 @@ void extend_ghost_states(const PatchShape& shape, const RealView2& dx, const Pac
           const Real stiffness = math::fmin(a.w.rho * a.w.c2, b.w.rho * b.w.c2);
           const Real speed = math::fmin(math::sqrt(a.w.c2), math::sqrt(b.w.c2));
           const bool weak = math::fabs(a.sigma_nn - b.sigma_nn) < 1e-3 * stiffness && math::fabs(a.un - b.un) < 1e-3 * speed;
+          const InterfaceSide side_a{a.un, a.sigma_nn, impedance_a}, side_b{b.un, b.sigma_nn, b.w.rho * math::sqrt(b.w.c2)};
+          InterfaceState contact = acoustic_contact(side_a, side_b);
+          Real rho_contact = 0;
+          bool touching = true;
           if (fm.vars.n_branches == 0 && fb.vars.n_branches == 0 && !weak) {
             const RiemannStar s = exact_interface_riemann(fm.eos, RiemannSide{a.w.rho, a.w.e, a.un}, fb.eos,
                                                           RiemannSide{b.w.rho, b.w.e, b.un});
-            // Sides that separate (cavitation) are two free surfaces: the release above. A
-            // solve that did not converge falls back to the acoustic contact.
+            // Sides that separate (cavitation) are two free surfaces whatever the bond. A solve
+            // that did not converge falls back to the acoustic contact.
             if (s.converged && !s.vacuum) {
-              star = InterfaceState{s.u, -s.p};
-              rho = s.rho_a;
-            } else if (!s.vacuum) {
-              star = acoustic_contact(InterfaceSide{a.un, a.sigma_nn, impedance_a},
-                                      InterfaceSide{b.un, b.sigma_nn, b.w.rho * math::sqrt(b.w.c2)});
+              contact = InterfaceState{s.u, -s.p};
+              rho_contact = s.rho_a;
             }
-          } else {
-            star = acoustic_contact(InterfaceSide{a.un, a.sigma_nn, impedance_a},
-                                    InterfaceSide{b.un, b.sigma_nn, b.w.rho * math::sqrt(b.w.c2)});
+            touching = !s.vacuum;
           }
+          bool debond = false;
+          const Real state = laws.state(p, 0, k, j, i);
+          // The gap between the surfaces: m's levelset is -delta at the probe across.
+          if (touching && interface_transmits(laws, m, other, state, delta - largest,
+                                              math::fmax(a.w.rho * a.w.c2, b.w.rho * b.w.c2), contact, &debond)) {
+            star = contact;
+            rho = rho_contact;
+          }
+          if (debond) laws.state(p, 0, k, j, i) = with_pair_unbonded(state, material_pair(m, other));
         }
       }
     }

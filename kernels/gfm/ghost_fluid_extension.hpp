@@ -14,7 +14,10 @@
 //   a solid on a side:  the acoustic contact of the impedances rho c_L (interface_riemann.hpp),
 //                        sigma_nn = -p + n.S.n;
 //   void (or sides that separate): the acoustic release to sigma* = 0.
-// Every contact is frictionless. The ghost state of m is
+// Whether the contact holds is the pair's law at the cell (interface_laws.hpp): bonded (with
+// tension up to the cohesive strength; beyond it the cell's bond state records a debonding),
+// or unilateral (only touching surfaces that do not pull). Where it does not hold, the free-
+// surface release is used. Every contact is frictionless. The ghost state of m is
 //   velocity = m's tangential velocity + u* N (the tangential velocity may jump);
 //   rho S_b and rho Y from m's probe (extrapolated from m's own side), each branch's shear
 //     traction on the interface plane negated, so the face between real and ghost cells
@@ -26,6 +29,7 @@
 #pragma once
 #include "core/patch_shape.hpp"
 #include "gfm/ghost_fluid_materials.hpp"
+#include "gfm/interface_laws.hpp"
 
 namespace pbxshock {
 
@@ -35,9 +39,10 @@ struct GhostBand {
 };
 
 // Writes material m's ghost band and far cells, interior cells only: the caller exchanges
-// halos afterwards. phi: (patch, material, k, j, i) with filled ghosts; every pack's real
+// halos afterwards; laws.state is read and written at the same cells. phi: (patch, material, k, j, i) with filled ghosts; every pack's real
 // cells and halos must be filled (the probes read up to depth + delta + 1 cell away).
 void extend_ghost_states(const PatchShape& shape, const RealView2& dx, const Pack5& phi,
-                         const GhostFluidMaterials& materials, int m, const GhostBand& band);
+                         const GhostFluidMaterials& materials, int m, const GhostBand& band,
+                         const InterfaceLaws& laws);
 
 }  // namespace pbxshock

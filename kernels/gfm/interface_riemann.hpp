@@ -10,7 +10,8 @@
 // continuous; the shear traction is zero and the tangential velocity may jump, which the
 // ghost states carry, not this function. A bonded interface separates where sigma* exceeds
 // its cohesive strength. Used by the ghost-fluid extension (gfm/ghost_fluid_extension.hpp)
-// wherever a solid is on either side, and against void; debonding is not used yet.
+// wherever a solid is on either side, and against void; debonds by the interface laws
+// (gfm/interface_laws.hpp).
 #pragma once
 #include "core/types.hpp"
 

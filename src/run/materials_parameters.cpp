@@ -42,9 +42,9 @@ ListSpec materials_parameters() {
   s.doc = "Several materials on one mesh, each named by the user (give either this or Material), coupled by the "
           "ghost-fluid method (docs/numerics.md). Where two regions overlap, the material listed first keeps the "
           "overlap; where no region is, is void. At most 4 materials; 2D only; the cells must be square and "
-          "patches at least 6 cells wide (the method uses 6 ghost layers). Not yet done: debonding and contact on "
-          "closure (every material-material interface is a frictionless contact that never opens, whatever "
-          "Interfaces says; every material-void one a free surface).";
+          "patches at least 6 cells wide (the method uses 6 ghost layers). Each pair of materials meets as the "
+          "Interfaces table says (bonded, debonding under tension, or unbonded; contact where surfaces touch "
+          "again); every material-void surface is free.";
   s.item = item;
   return s;
 }
@@ -76,7 +76,12 @@ ListSpec levelset_parameters() {
          5.5, 100)
       .integer("reinit_interval", 5, "Steps between reinitializations to a signed distance (0: never).", 0, 1000000)
       .integer("reinit_iterations", 10, "Pseudo-time steps (TVD-RK3) of one reinitialization.", 1, 1000)
-      .real("reinit_cfl", 0.3, "", "Pseudo-time step of the reinitialization over the cell size.", 0.01, 0.5);
+      .real("reinit_cfl", 0.3, "", "Pseudo-time step of the reinitialization over the cell size.", 0.01, 0.5)
+      .real("contact_gap_cells", 0.5, "cells",
+            "Two materials' surfaces closer than this touch: an unbonded or debonded pair is a contact there while "
+            "it pushes, and a gap this narrow between surfaces that approach (or between bonded ones) is closed. "
+            "Wider gaps are void.",
+            0.01, 1.5);
   return s;
 }
 
@@ -86,6 +91,7 @@ LevelsetControl read_levelset_control(const Teuchos::ParameterList& p) {
   c.reinit_interval = p.get<int>("reinit_interval");
   c.reinit_iterations = p.get<int>("reinit_iterations");
   c.reinit_cfl = p.get<double>("reinit_cfl");
+  c.contact_gap_cells = p.get<double>("contact_gap_cells");
   return c;
 }
 

@@ -45,6 +45,7 @@ struct LevelsetControl {
   int reinit_interval = 5;    // steps between reinitializations; 0: never
   int reinit_iterations = 10; // pseudo-time steps per reinitialization
   double reinit_cfl = 0.3;    // pseudo-time step / cell size
+  double contact_gap_cells = 0.5;  // surfaces closer than this touch
 };
 
 ListSpec materials_parameters();

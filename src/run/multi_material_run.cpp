@@ -61,6 +61,9 @@ MultiMaterialRun::MultiMaterialRun(const RunConfig& config, Mesh& mesh) : config
   settings.levelset.reinit_cfl = config.levelsets.reinit_cfl;
   settings.levelset.reinit_iterations = config.levelsets.reinit_iterations;
   settings.reinit_interval = config.levelsets.reinit_interval;
+  settings.contact_gap_cells = config.levelsets.contact_gap_cells;
+  for (const auto& pair : config.interfaces.pairs)
+    settings.interfaces.push_back({pair.a, pair.b, pair.bond == BondKind::bonded, pair.cohesive_strength});
   try {
     solver_ = std::make_unique<GhostFluidSolver>(mesh, materials, config.scheme, settings);
   } catch (const std::invalid_argument& e) {
@@ -86,6 +89,7 @@ MultiMaterialRun::MultiMaterialRun(const RunConfig& config, Mesh& mesh) : config
     per_material_.fields[m] = Pack5(config.materials[m].name + "_output_fields", mesh.num_local(),
                                     int(material_fields_[m].size()), s.total(2), s.total(1), s.total(0));
   composite_ = Pack5("output_fields", mesh.num_local(), int(field_list_.size()), s.total(2), s.total(1), s.total(0));
+  debonded_ = Pack5("debonded", mesh.num_local(), 1, s.total(2), s.total(1), s.total(0));
 }
 
 void MultiMaterialRun::set_initial_state() {
@@ -115,6 +119,8 @@ std::vector<PackField> MultiMaterialRun::compute_output_fields() {
   std::vector<PackField> out;
   for (int f = 0; f < int(field_list_.size()); ++f) out.push_back({field_list_[f].name, composite_, f});
   for (int m = 0; m < nmat; ++m) out.push_back({"levelset_" + config_.materials[m].name, solver_->levelsets().phi(), m});
+  solver_->mark_debonded_cells(debonded_);
+  out.push_back({"debonded", debonded_, 0});
   if (config_.output.material_fields)
     for (int m = 0; m < nmat; ++m)
       for (int f = 0; f < int(material_fields_[m].size()); ++f)
@@ -135,6 +141,7 @@ void MultiMaterialRun::sample_cells(const IntView2& cells, const RealView2& valu
 std::vector<std::string> MultiMaterialRun::history_columns() const {
   std::vector<std::string> c = common_history_columns();
   for (const auto& m : config_.materials) c.push_back("mass_" + m.name);
+  c.push_back("debonded_length");
   return c;
 }
 
@@ -155,9 +162,14 @@ std::vector<double> MultiMaterialRun::history_values() {
   }
   MPI_Reduce(local.data(), total.data(), int(total.size()), MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
   MPI_Reduce(&local_max_T, &max_T, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+  // Cells within half a cell of a debonded mid-surface, times the spacing: a length in 2D.
+  long local_debonded = solver_->mark_debonded_cells(debonded_), debonded = 0;
+  MPI_Reduce(&local_debonded, &debonded, 1, MPI_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
   std::vector<double> v(total.begin(), total.begin() + cons::count + 1);
   v.push_back(max_T);
   v.insert(v.end(), total.begin() + cons::count + 1, total.end());
+  const MeshSpec& spec = mesh_.spec();
+  v.push_back(double(debonded) * (spec.hi[0] - spec.lo[0]) / spec.cells[0]);
   return v;
 }
 
@@ -168,6 +180,7 @@ std::vector<PackField> MultiMaterialRun::checkpoint_fields() {
     for (auto& field : conserved_checkpoint_fields(solver_->conserved(m), name + "_")) f.push_back(field);
     f.push_back({"levelset_" + name, solver_->levelsets().phi(), m});
   }
+  f.push_back({"interface_state", solver_->interface_state(), 0});
   return f;
 }
 

@@ -42,6 +42,7 @@ class MultiMaterialRun : public RunModel {
   IntView2 composite_map_;                                 // (material, composite field)
   MaterialFieldPacks per_material_;
   Pack5 composite_;
+  Pack5 debonded_;  // 0/1 beside debonded interfaces (output field `debonded`)
 };
 
 // The layout the mesh's halo exchange must move: the widest material's (several materials),

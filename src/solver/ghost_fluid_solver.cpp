@@ -7,6 +7,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "gfm/contact_closure.hpp"
+#include "gfm/debonded_interface.hpp"
+#include "gfm/interface_state_transport.hpp"
 #include "levelset/levelset_velocity.hpp"
 #include "levelset/non_penetration.hpp"
 #include "mesh/halo_plan.hpp"
@@ -67,13 +70,57 @@ GhostFluidSolver::GhostFluidSolver(Mesh& mesh, const std::vector<GhostFluidMater
     throw std::invalid_argument("GhostFluidSolver: the levelset band must reach past the ghost band and its probes (" +
                                 std::to_string((band_.depth + band_.probe_distance) / h) + " cells)");
   velocity_ = Pack5("gfm_levelset_velocity", mesh.num_local(), s.dim, s.total(2), s.total(1), s.total(0));
+  set_interface_laws(settings, h);
 }
+
+void GhostFluidSolver::set_interface_laws(const GhostFluidSettings& settings, double h) {
+  const int nmat = count();
+  for (int pair = 0; pair < max_material_pairs; ++pair) {
+    laws_.bonded[pair] = true;
+    laws_.cohesive_strength[pair] = 0;
+  }
+  std::vector<bool> given(max_material_pairs, false);
+  for (const auto& law : settings.interfaces) {
+    if (law.a < 0 || law.b < 0 || law.a >= nmat || law.b >= nmat || law.a == law.b)
+      throw std::invalid_argument("GhostFluidSolver: interface between materials " + std::to_string(law.a) + " and " +
+                                  std::to_string(law.b) + " of " + std::to_string(nmat));
+    if (!(law.cohesive_strength >= 0))
+      throw std::invalid_argument("GhostFluidSolver: negative cohesive strength");
+    const int pair = material_pair(law.a, law.b);
+    if (given[pair]) throw std::invalid_argument("GhostFluidSolver: a pair of materials given twice");
+    given[pair] = true;
+    laws_.bonded[pair] = law.bonded;
+    laws_.cohesive_strength[pair] = law.cohesive_strength;
+  }
+  if (!(settings.contact_gap_cells > 0) || settings.contact_gap_cells > band_.probe_distance / h)
+    throw std::invalid_argument("GhostFluidSolver: contact_gap_cells must be in (0, " +
+                                std::to_string(band_.probe_distance / h) + "]");
+  laws_.contact_gap = settings.contact_gap_cells * h;
+  Real start = 0;
+  for (int a = 0; a < nmat; ++a)
+    for (int b = a + 1; b < nmat; ++b) {
+      const int pair = material_pair(a, b);
+      if (laws_.bonded[pair]) any_bond_ = true;
+      else start = with_pair_unbonded(start, pair);
+    }
+  const PatchShape& s = mesh_.shape();
+  laws_.state = Pack5("gfm_interface_state", mesh_.num_local(), 1, s.total(2), s.total(1), s.total(0));
+  Kokkos::deep_copy(laws_.state, start);
+  state_before_ = Pack5("gfm_interface_state_before", mesh_.num_local(), 1, s.total(2), s.total(1), s.total(0));
+  phi_before_ = Pack5("gfm_levelsets_before_closure", mesh_.num_local(), nmat, s.total(2), s.total(1), s.total(0));
+}
+
+long GhostFluidSolver::mark_debonded_cells(const Pack5& out) const {
+  return pbxshock::mark_debonded_cells(mesh_.shape(), mesh_.dx(), levelsets_.phi(), count(), laws_, interface_reach(), out);
+}
+
+bool GhostFluidSolver::unbonded(Real s, int a, int b) { return pair_unbonded(s, material_pair(a, b)); }
 
 void GhostFluidSolver::fill_ghosts() {
   levelsets_.fill_ghosts();
   for (auto& solver : solvers_) solver->fill_ghosts(solver->conserved());
   for (int m = 0; m < count(); ++m)
-    extend_ghost_states(mesh_.shape(), mesh_.dx(), levelsets_.phi(), device_, m, band_);
+    extend_ghost_states(mesh_.shape(), mesh_.dx(), levelsets_.phi(), device_, m, band_, laws_);
   for (auto& solver : solvers_) solver->fill_ghosts(solver->conserved());
   ghosts_current_ = true;
 }
@@ -88,6 +135,24 @@ double GhostFluidSolver::stable_dt() {
     dt = std::min(dt, solvers_[m]->stable_dt(cells));
   }
   return dt;
+}
+
+// After the levelsets moved: the bond state follows the interfaces, touching surfaces become
+// contacts, and overlaps are clipped (the gap closure first, so a closed gap is a clean
+// mid-surface before the clip compares the levelsets).
+void GhostFluidSolver::close_interfaces() {
+  const PatchShape& s = mesh_.shape();
+  const Real reach = interface_reach();
+  if (any_bond_) {
+    exchange_halos(mesh_.halo(), laws_.state);
+    Kokkos::deep_copy(state_before_, laws_.state);
+    carry_interface_state(s, mesh_.dx(), levelsets_.phi(), count(), laws_, reach, state_before_);
+  }
+  if (count() > 1) {
+    Kokkos::deep_copy(phi_before_, levelsets_.phi());
+    close_contact_gaps(s, mesh_.dx(), device_, laws_, reach, phi_before_, levelsets_.phi());
+  }
+  clip_overlapping_levelsets(s, levelsets_.phi());
 }
 
 void GhostFluidSolver::step(double dt) {
@@ -107,7 +172,7 @@ void GhostFluidSolver::step(double dt) {
     levelsets_.stage_combine(stage, dt);
   }
   levelsets_.end_step();
-  clip_overlapping_levelsets(mesh_.shape(), levelsets_.phi());
+  close_interfaces();
   ++steps_;
   if (settings_.reinit_interval > 0 && steps_ % settings_.reinit_interval == 0)
     for (int m = 0; m < count(); ++m) levelsets_.reinitialize(m);

@@ -5,10 +5,12 @@
 // (gfm/ghost_fluid_extension.hpp). After each step the levelsets are held apart (non-
 // penetration) and, every reinit_interval steps, reinitialized to signed distances.
 //
-// What this version does not do yet (issue 9): bonded/unbonded interfaces, debonding and
-// contact on closure (every material-material interface is a frictionless contact, every
-// material-void one a free surface); chemistry is not masked to real cells; the levelset band
-// beyond the ghost band moves with the far state's velocity (keep the far state at rest).
+// Each pair of materials meets by its InterfaceLaw (gfm/interface_laws.hpp): bonded with a
+// cohesive strength, debonding for good where the interfacial tension exceeds it, or
+// unilateral; after each step the bond state is carried with the interfaces
+// (gfm/interface_state_transport.hpp) and touching surfaces are closed into contacts
+// (gfm/contact_closure.hpp). Not done yet: chemistry is not masked to real cells; the
+// levelset band beyond the ghost band moves with the far state's velocity (keep it at rest).
 // Tested by unit_tests/test_ghost_fluid.cpp; decks run it through run/multi_material_run.hpp.
 #pragma once
 #include <array>
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "gfm/ghost_fluid_extension.hpp"
+#include "gfm/interface_laws.hpp"
 #include "solver/hydro_solver.hpp"
 #include "solver/levelset_transport.hpp"
 
@@ -33,11 +36,21 @@ struct GhostFluidMaterial {
   std::array<double, 6> inflow_density{}, inflow_energy{};
 };
 
+// How materials a and b meet: bonded (cohesive_strength in Pa, 0: any tension debonds) or
+// never bonded.
+struct InterfaceLaw {
+  int a = 0, b = 1;
+  bool bonded = true;
+  double cohesive_strength = 0;
+};
+
 struct GhostFluidSettings {
   double cfl = 0.5;
   double max_dt = 0;  // 0: no limit
   LevelsetSettings levelset;
   int reinit_interval = 5;  // steps between reinitializations; 0: never
+  std::vector<InterfaceLaw> interfaces;  // pairs not listed are bonded without cohesion
+  double contact_gap_cells = 0.5;        // surfaces closer than this (in cells) touch
 };
 
 class GhostFluidSolver {
@@ -62,15 +75,31 @@ class GhostFluidSolver {
   // Exchanges every pack's halos, extends every material into its ghost band and exchanges
   // again, so ghost bands are current (done by step; call it after setting the state).
   void fill_ghosts();
-  const GhostBand& band() const { return band_; }
+  // The bond state: (patch, 0, k, j, i), a bit per material pair (gfm/interface_laws.hpp),
+  // set where that pair is not bonded. Checkpoints carry it; write it before fill_ghosts.
+  Pack5 interface_state() const { return laws_.state; }
+  // Marks (0/1, component 0 of out) the cells beside interfaces that started bonded and have
+  // debonded; returns how many of this rank's cells lie on them (gfm/debonded_interface.hpp).
+  long mark_debonded_cells(const Pack5& out) const;
+  // Whether pair (a, b) is not bonded at the bond-state value s (unbonded, or debonded there).
+  static bool unbonded(Real s, int a, int b);
 
  private:
+  void set_interface_laws(const GhostFluidSettings& settings, double h);
+  void close_interfaces();
+  // How far from a mid-surface the bond state is carried and gaps closed: the ghost band, its
+  // probes and the contact gap.
+  Real interface_reach() const { return band_.depth + band_.probe_distance + laws_.contact_gap; }
+
   Mesh& mesh_;
   GhostFluidSettings settings_;
   std::vector<std::unique_ptr<HydroSolver>> solvers_;
   LevelsetTransport levelsets_;
   GhostFluidMaterials device_;
   GhostBand band_;
+  InterfaceLaws laws_;
+  bool any_bond_ = false;  // whether some pair starts bonded (else the bond state never changes)
+  Pack5 state_before_, phi_before_;  // scratch copies for the end-of-step kernels
   Pack5 velocity_;  // one material's velocity at a time, for its levelset
   long steps_ = 0;
   // Whether the ghost bands match the state: true after fill_ghosts, which a caller that

@@ -1,0 +1,35 @@
+// Kernel of the bond state's transport (interface_state_transport.hpp).
+#include "gfm/interface_state_transport.hpp"
+
+#include "levelset/pair_mid_surface.hpp"
+
+namespace pbxshock {
+
+void carry_interface_state(const PatchShape& shape, const RealView2& dx, const Pack5& phi, int count,
+                           const InterfaceLaws& laws, Real reach, const Pack5& before) {
+  const InterfaceLaws l = laws;
+  const Pack5 state = laws.state;
+  const int dim = shape.dim;
+  const int ex = int(before.extent(4)), ey = int(before.extent(3)), ez = int(before.extent(2));
+  par_for("carry_interface_state", interior_box(int(phi.extent(0)), shape), KOKKOS_LAMBDA(int p, int k, int j, int i) {
+    Real s = before(p, 0, k, j, i);
+    for (int a = 0; a < count; ++a)
+      for (int b = a + 1; b < count; ++b) {
+        const int pair = material_pair(a, b);
+        if (!l.bonded[pair] || pair_unbonded(s, pair)) continue;
+        const MidSurfacePoint ms = mid_surface(phi, a, b, dim, dx, p, k, j, i);
+        const Real gap = -(phi(p, a, k, j, i) + phi(p, b, k, j, i));
+        if (!ms.oriented || !(math::fabs(ms.psi) <= reach) || !(gap <= 2 * reach)) continue;
+        int cell[3] = {i, j, k};
+        const int limit[3] = {ex, ey, ez};
+        for (int d = 0; d < dim; ++d) {
+          const int c = cell[d] + int(math::floor(-ms.psi * ms.n[d] / dx(p, d) + 0.5));
+          cell[d] = c < 0 ? 0 : (c > limit[d] - 1 ? limit[d] - 1 : c);
+        }
+        if (pair_unbonded(before(p, 0, cell[2], cell[1], cell[0]), pair)) s = with_pair_unbonded(s, pair);
+      }
+    state(p, 0, k, j, i) = s;
+  });
+}
+
+}  // namespace pbxshock
