@@ -127,3 +127,14 @@ set_tests_properties(robust.mpi2_failures robust.kill_restart PROPERTIES PROCESS
 add_test(NAME mpi2.preflight_tests COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock_tests>
          --gtest_filter=MemoryEstimate.*:Preflight.*:IoFailure.*:DefaultedDeck.*)
 set_tests_properties(mpi2.preflight_tests PROPERTIES TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false" PROCESSORS 2)
+# Issue 9's 2D air-helium shock-bubble (inputs/verification/shock_bubble.xml) to 300 us: the
+# incident, refracted and transmitted shocks' and the upstream interface's first velocities
+# along the axis within 10 % (the experiment's spread) of Quirk & Karni's. The late points
+# (Vuf, Vdi) need the full 800 us run (docs/verification.md). OpenMP flavour only: the run
+# takes about 40 s on 2 threads, several times that single-threaded or under ASan.
+if(PBX_BACKEND STREQUAL "OpenMP" AND NOT PBX_SANITIZE)
+  set(PBX_SB_OUT ${CMAKE_CURRENT_BINARY_DIR}/test_output/shock_bubble)
+  add_test(NAME verification.shock_bubble COMMAND bash -c
+    "$<TARGET_FILE:pbxshock> ${PROJECT_SOURCE_DIR}/inputs/verification/shock_bubble.xml -s Time/end_time=300e-6 -s Output/directory=${PBX_SB_OUT} -s Output/plots=false -s Output/progress_every=500 && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/shock_bubble_points.py ${PBX_SB_OUT} --no-plot --check Vs,VR,VT,Vui --tolerance 0.1")
+  set_tests_properties(verification.shock_bubble PROPERTIES TIMEOUT 300 ENVIRONMENT "${PBX_TEST_ENV};PYTHONDONTWRITEBYTECODE=1")
+endif()
