@@ -7,28 +7,19 @@
 namespace pbxshock {
 
 namespace {
-struct CellMotion {
-  Real u_n, sigma_nn;  // velocity along N and normal stress (tension positive)
-  Real stiffness;      // rho c^2 (c_L for a solid)
-};
-
-// A pair presses on itself when its normal stresses sum to a compression beyond this fraction
-// of the softer side's rho c^2 (about 2 MPa in Estane, 30 MPa in HMX): a free surface's own
-// cells, real or ghost, carry stresses of that order as its release passes, and must not
-// close a gap that is opening.
-constexpr Real pressing_fraction = 1e-3;
-
-KOKKOS_INLINE_FUNCTION CellMotion cell_motion(const FluxModel& fm, const Pack5& u, int p, int k, int j, int i,
-                                              const Real* N) {
+// One side at the cell: its velocity along N, normal stress (tension positive) and impedance.
+KOKKOS_INLINE_FUNCTION InterfaceSide cell_side(const FluxModel& fm, const Pack5& u, int p, int k, int j, int i,
+                                               const Real* N, Real* stiffness) {
   Real q[max_flux_variables];
   for (int v = 0; v < fm.vars.nvar; ++v) q[v] = u(p, v, k, j, i);
   const Primitive w = primitive_from_conserved(fm, q);
-  CellMotion c{0, -w.p, w.rho * w.c2};
+  InterfaceSide side{0, -w.p, w.rho * math::sqrt(w.c2)};
   for (int a = 0; a < 3; ++a) {
-    c.u_n += w.u[a] * N[a];
-    for (int b = 0; b < 3; ++b) c.sigma_nn += N[a] * w.S[stress_component(a, b)] * N[b];
+    side.u_n += w.u[a] * N[a];
+    for (int b = 0; b < 3; ++b) side.sigma_nn += N[a] * w.S[stress_component(a, b)] * N[b];
   }
-  return c;
+  *stiffness = w.rho * w.c2;
+  return side;
 }
 }  // namespace
 
@@ -46,15 +37,15 @@ void close_contact_gaps(const PatchShape& shape, const RealView2& dx, const Ghos
         if (!(gap > 0 && gap <= l.contact_gap)) continue;
         const MidSurfacePoint ms = mid_surface(before, a, b, dim, dx, p, k, j, i);
         if (!ms.oriented || !(math::fabs(ms.psi) <= reach)) continue;
-        const int pair = material_pair(a, b);
-        if (!l.bonded[pair] || pair_unbonded(state, pair)) {
-          const Real N[3] = {-ms.n[0], -ms.n[1], -ms.n[2]};
-          const CellMotion ca = cell_motion(mats.model[a], mats.u[a], p, k, j, i, N);
-          const CellMotion cb = cell_motion(mats.model[b], mats.u[b], p, k, j, i, N);
-          const bool approaching = ca.u_n - cb.u_n >= 0;
-          const bool pressed = ca.sigma_nn + cb.sigma_nn < -pressing_fraction * math::fmin(ca.stiffness, cb.stiffness);
-          if (!approaching && !pressed) continue;
-        }
+        // Closed where the pair's law would hold the contact of the two cells' states.
+        const Real N[3] = {-ms.n[0], -ms.n[1], -ms.n[2]};
+        Real stiff_a, stiff_b;
+        const InterfaceSide sa = cell_side(mats.model[a], mats.u[a], p, k, j, i, N, &stiff_a);
+        const InterfaceSide sb = cell_side(mats.model[b], mats.u[b], p, k, j, i, N, &stiff_b);
+        if (!(sa.impedance > 0 && sb.impedance > 0)) continue;
+        bool debond;
+        if (!interface_transmits(l, a, b, state, gap, math::fmax(stiff_a, stiff_b), acoustic_contact(sa, sb), &debond))
+          continue;
         phi(p, a, k, j, i) = ms.psi;
         phi(p, b, k, j, i) = -ms.psi;
       }

@@ -20,13 +20,30 @@ void carry_interface_state(const PatchShape& shape, const RealView2& dx, const P
         const MidSurfacePoint ms = mid_surface(phi, a, b, dim, dx, p, k, j, i);
         const Real gap = -(phi(p, a, k, j, i) + phi(p, b, k, j, i));
         if (!ms.oriented || !(math::fabs(ms.psi) <= reach) || !(gap <= 2 * reach)) continue;
-        int cell[3] = {i, j, k};
+        // Multilinear weights of the closest point among the cells around it.
+        int base[3] = {i, j, k};
+        Real w[3] = {0, 0, 0};
         const int limit[3] = {ex, ey, ez};
         for (int d = 0; d < dim; ++d) {
-          const int c = cell[d] + int(math::floor(-ms.psi * ms.n[d] / dx(p, d) + 0.5));
-          cell[d] = c < 0 ? 0 : (c > limit[d] - 1 ? limit[d] - 1 : c);
+          const Real offset = -ms.psi * ms.n[d] / dx(p, d);
+          const Real whole = math::floor(offset);
+          base[d] += int(whole);
+          w[d] = offset - whole;
+          if (base[d] < 0) { base[d] = 0; w[d] = 0; }
+          if (base[d] > limit[d] - 2) { base[d] = limit[d] - 2; w[d] = 1; }
         }
-        if (pair_unbonded(before(p, 0, cell[2], cell[1], cell[0]), pair)) s = with_pair_unbonded(s, pair);
+        Real debonded = 0;
+        for (int c = 0; c < (1 << dim); ++c) {
+          Real weight = 1;
+          int idx[3] = {base[0], base[1], base[2]};
+          for (int d = 0; d < dim; ++d) {
+            const int up = (c >> d) & 1;
+            idx[d] += up;
+            weight *= up ? w[d] : 1 - w[d];
+          }
+          if (weight > 0 && pair_unbonded(before(p, 0, idx[2], idx[1], idx[0]), pair)) debonded += weight;
+        }
+        if (debonded >= 0.5) s = with_pair_unbonded(s, pair);
       }
     state(p, 0, k, j, i) = s;
   });

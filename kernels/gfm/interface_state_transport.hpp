@@ -3,11 +3,13 @@
 // made at ghost cells, which lie within a few cells of the interface; when the interface
 // moves, cells that come near it must inherit the state of the interface point they face.
 // So, after each step, every cell within `reach` of a bonded pair's mid-surface
-// (levelset/pair_mid_surface.hpp) takes the bit of the cell nearest its closest point on that
-// surface, x - psi n, or keeps its own bit if it already has it. Nearest cell rather than
-// interpolation: a state that is 0 or 1 stays so, and a debonded stretch never spreads
-// along the interface from one step to the next. Debonding is permanent, so a bit is only
-// ever set here, never cleared, at the cell it was decided for.
+// (levelset/pair_mid_surface.hpp) takes the bit of its closest point on that surface,
+// x - psi n: set where the multilinear sample of the neighbouring cells' bits there is at
+// least 1/2. A cell keeps a bit it has (debonding is permanent where it was decided).
+// Known limit (InterfaceKernels.BondStateMovesWithTheInterfaceAndCreepsOnlyAtTiltedEnds): along
+// the grid a debonded stretch keeps its cells exactly; on a surface tilted across the cells it
+// grows at its ends, by about one cell per 4 cells the surface moves along its normal
+// (sampling the nearest cell instead grew it by 4 cells per 4). A Lagrangian marker would not.
 #pragma once
 #include "core/patch_shape.hpp"
 #include "gfm/interface_laws.hpp"
