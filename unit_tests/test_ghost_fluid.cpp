@@ -157,18 +157,26 @@ struct ImpedanceCase {
 class PlanarBinderToHmx : public ::testing::TestWithParam<ImpedanceCase> {};
 }  // namespace
 
-// Issue 9: a piston at Up drives a shock into Estane (Us-Up 1190, 1750, 2.2, Gamma 1), which
-// meets HMX (Birch-Murnaghan, SPEC §2.1), both without strength. The exact impedance match of
-// the same EOS (shock_with_jump above): the HMX shock from rest at u2 and the Estane reflected
-// shock from its first shocked state (Up) down to u2 reach the same pressure p2. Asserted: the
-// transmitted HMX plateau and the reflected Estane plateau within 0.5 % (the issue's bound) of
-// p2 and u2, sampled away from the smeared shocks and the interface.
-TEST_P(PlanarBinderToHmx, TransmittedAndReflectedStatesMatchTheImpedanceMatch) {
-  const double up = GetParam().up;
+namespace {
+// A piston at Up drives a shock into Estane (Us-Up 1190, 1750, 2.2, Gamma 1), which meets HMX
+// (Birch-Murnaghan, SPEC §2.1); Estane is without strength, HMX with or without. The exact
+// impedance match without strength, of the same EOS (shock_with_jump above): the HMX shock
+// from rest at u2 and the Estane reflected shock from its first shocked state (Up) down to u2
+// reach the same pressure p2. Returned with the measured plateaus, sampled away from the
+// smeared shocks and the interface: HMX's pressure, normal stress -sigma_xx and velocity,
+// and the reflected Estane's pressure and velocity.
+struct ImpedanceRun {
+  double p2, u2, first_p;
+  double pc, sc, uc, pb, ub;
+  long steps;
+};
+
+ImpedanceRun binder_to_hmx(double up, bool crystal_strength) {
   const EosParams estane = testing_helpers::us_up_eos(1190, 1750, 2.2, 1.0);  // SPEC §2.2
   EosParams hmx;
   hmx.kind = EosKind::birch_murnaghan;
-  const MaterialModel binder = fluid_model(estane), crystal = fluid_model(hmx);
+  const MaterialModel binder = fluid_model(estane);
+  const MaterialModel crystal = crystal_strength ? testing_helpers::hmx_elastic_plastic() : fluid_model(hmx);
   Tube tube;
   tube.length = 1e-3;
   tube.split = 0.3e-3;
@@ -210,32 +218,66 @@ TEST_P(PlanarBinderToHmx, TransmittedAndReflectedStatesMatchTheImpedanceMatch) {
     if (c.p > 0.5 * p2) front = c.x;
     if (c.p > 0.5 * (first.p + p2) && c.x < back) back = c.x;
   }
-  double pc = 0, uc = 0, nc = 0, pb = 0, ub = 0, nb = 0;
+  ImpedanceRun out{p2, u2, first.p, 0, 0, 0, 0, 0, r.steps};
+  double nc = 0, nb = 0;
   for (const auto& c : r.line) {
     if (c.material == 1 && c.x > r.interface_x + 10 * dx && c.x < front - 10 * dx) {
-      pc += c.p;
-      uc += c.u;
+      out.pc += c.p;
+      out.sc -= c.sigma_xx;
+      out.uc += c.u;
       nc += 1;
     }
     if (c.material == 0 && c.x > back + 10 * dx && c.x < r.interface_x - 10 * dx) {
-      pb += c.p;
-      ub += c.u;
+      out.pb += c.p;
+      out.ub += c.u;
       nb += 1;
     }
   }
-  ASSERT_GT(nc, 5);
-  ASSERT_GT(nb, 5);
-  pc /= nc;
-  uc /= nc;
-  pb /= nb;
-  ub /= nb;
-  std::printf("Estane -> HMX at Up %.0f m/s (%ld steps): exact p2 %.5e Pa, u2 %.2f m/s (Estane first shock %.5e Pa); "
-              "HMX plateau p %.5e u %.2f, Estane reflected p %.5e u %.2f\n",
-              up, r.steps, p2, u2, first.p, pc, uc, pb, ub);
-  EXPECT_LT(std::fabs(pc / p2 - 1), 0.005);
-  EXPECT_LT(std::fabs(uc / u2 - 1), 0.005);
-  EXPECT_LT(std::fabs(pb / p2 - 1), 0.005);
-  EXPECT_LT(std::fabs(ub / u2 - 1), 0.005);
+  EXPECT_GT(nc, 5);
+  EXPECT_GT(nb, 5);
+  out.pc /= nc;
+  out.sc /= nc;
+  out.uc /= nc;
+  out.pb /= nb;
+  out.ub /= nb;
+  std::printf("Estane -> HMX%s at Up %.0f m/s (%ld steps): exact p2 %.5e Pa, u2 %.2f m/s (Estane first shock %.5e Pa); "
+              "HMX plateau p %.5e -sigma_xx %.5e u %.2f, Estane reflected p %.5e u %.2f\n",
+              crystal_strength ? " (strength on)" : "", up, out.steps, p2, u2, first.p, out.pc, out.sc, out.uc, out.pb,
+              out.ub);
+  return out;
+}
+}  // namespace
+
+// Issue 9, strength off: the HMX plateau and the reflected Estane plateau within 0.5 % (the
+// issue's bound) of p2 and u2.
+// Then, "with strength on, state and explain the difference": the same run with HMX
+// elastic-perfectly-plastic (G 10 GPa, yield Y 260 MPa). Behind its plastic shock the deviator
+// sits on the yield surface in uniaxial strain, S_xx = -2Y/3, so at a given compression the
+// normal stress -sigma_xx = p + 2Y/3 exceeds the fluid's p: the crystal is stiffer, so the
+// interface stress is higher and its velocity lower than without strength. The stress can
+// rise by at most the added 2Y/3 = 173 MPa (all of it only against a rigid binder); acoustically
+// by Z_b / (Z_a + Z_b) of it. Asserted against the strength-off run (whose own plateau error,
+// up to 0.24 % in the Estane, is larger than the effect there): HMX's -sigma_xx and the
+// reflected Estane pressure higher by more than 0 and less than 2Y/3, the HMX velocity lower.
+// The numbers are in docs/verification.md. Not under ASan (a second run per piston speed).
+TEST_P(PlanarBinderToHmx, TransmittedAndReflectedStatesMatchTheImpedanceMatch) {
+  const double up = GetParam().up;
+  const ImpedanceRun r = binder_to_hmx(up, false);
+  EXPECT_LT(std::fabs(r.pc / r.p2 - 1), 0.005);
+  EXPECT_LT(std::fabs(r.uc / r.u2 - 1), 0.005);
+  EXPECT_LT(std::fabs(r.pb / r.p2 - 1), 0.005);
+  EXPECT_LT(std::fabs(r.ub / r.u2 - 1), 0.005);
+#if !defined(__SANITIZE_ADDRESS__)
+  const double two_thirds_yield = 2.0 / 3.0 * 260e6;
+  const ImpedanceRun s = binder_to_hmx(up, true);
+  std::printf("strength on, Up %.0f: HMX -sigma_xx %+.4e Pa (2Y/3 = %.4e), u %+.3f m/s, Estane p %+.4e Pa against strength off\n",
+              up, s.sc - r.sc, two_thirds_yield, s.uc - r.uc, s.pb - r.pb);
+  EXPECT_GT(s.sc - r.sc, 0);
+  EXPECT_LT(s.sc - r.sc, two_thirds_yield);
+  EXPECT_LT(s.uc, r.uc);
+  EXPECT_GT(s.pb - r.pb, 0);
+  EXPECT_LT(s.pb - r.pb, two_thirds_yield);
+#endif
 }
 
 INSTANTIATE_TEST_SUITE_P(Pistons, PlanarBinderToHmx, ::testing::Values(ImpedanceCase{1500}, ImpedanceCase{2500}),

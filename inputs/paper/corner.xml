@@ -8,7 +8,10 @@
      Boundary/piston_speed (Up, 1500/2000/2500 m/s). Uniform mesh of 0.4 um (500 x 300 cells),
      to 15 ns. Outputs: F(t) (history.csv, final_gas_mass), the y-t probe along x = 100 um
      (probe_centreline.csv), fields at 5, 10 and 15 ns, and PNG maps of p, T, |V| and schlieren
-     with the interfaces drawn (Output/plots).
+     with the interfaces drawn (Output/plots). The HMX-Estane interface is bonded without
+     cohesion (SPEC §4's default; no Interfaces list): it debonds wherever it is pulled, and
+     surfaces that meet again become a contact. history.csv's debonded_length and the
+     `debonded` field show where.
      Run: ./build/openmp/pbxshock inputs/paper/corner.xml   (docs/running.md) -->
 <ParameterList name="pbxshock">
   <ParameterList name="Time">
