@@ -34,7 +34,8 @@ struct reduction_identity<pbxshock::detail::ChemistryTally> {
 
 namespace pbxshock {
 
-ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const Pack5& u, Real dt) {
+ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const Pack5& u, Real dt, const Pack5& phi,
+                          int material) {
   ChemistryStepReport rep;
   if (!m.reactive || dt <= 0) return rep;
   const VarLayout v = m.vars;
@@ -45,6 +46,7 @@ ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const
   par_reduce_dynamic(  // a hot spot costs thousands of times a cold cell
       "chemistry", interior_box(int(u.extent(0)), shape),
       KOKKOS_LAMBDA(int p, int k, int j, int i, ChemistryTally& t) {
+        if (material >= 0 && !(phi(p, material, k, j, i) >= 0)) return;
         CellThermo c = pack_cell_thermo(v, u, p, k, j, i);
         const Real rho = c.rho;
         Real* Y = c.Y;

@@ -14,6 +14,11 @@ struct ChemistryStepReport {
   int most_substeps = 0;   // largest accepted + rejected substep count of any cell
 };
 
-ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const Pack5& u, Real dt);
+// With a levelset pack phi (patch, material, k, j, i) and material >= 0, only the cells of that
+// material (phi >= 0) react: its ghost and far cells are rewritten before they are read again
+// (gfm/ghost_fluid_extension.hpp), and a ghost state burning would cost substeps, or fail,
+// for nothing.
+ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const Pack5& u, Real dt,
+                          const Pack5& phi = Pack5(), int material = -1);
 
 }  // namespace pbxshock

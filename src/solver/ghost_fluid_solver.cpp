@@ -156,10 +156,11 @@ void GhostFluidSolver::close_interfaces() {
 }
 
 void GhostFluidSolver::step(double dt) {
+  // Chemistry in each material's own cells only (its ghost band is rebuilt before it is read).
   bool reacts = false;
-  for (auto& solver : solvers_) {
-    solver->react(0.5 * dt);
-    reacts = reacts || solver->material().reactive;
+  for (int m = 0; m < count(); ++m) {
+    solvers_[m]->react(0.5 * dt, levelsets_.phi(), m);
+    reacts = reacts || solvers_[m]->material().reactive;
   }
   for (int stage = 0; stage < 3; ++stage) {
     // The ghosts of the last step's end are still current unless chemistry changed the state.
@@ -176,7 +177,7 @@ void GhostFluidSolver::step(double dt) {
   ++steps_;
   if (settings_.reinit_interval > 0 && steps_ % settings_.reinit_interval == 0)
     for (int m = 0; m < count(); ++m) levelsets_.reinitialize(m);
-  for (auto& solver : solvers_) solver->react(0.5 * dt);
+  for (int m = 0; m < count(); ++m) solvers_[m]->react(0.5 * dt, levelsets_.phi(), m);
   // Current ghost bands (and levelset halos, after the clipping) for the next time step's
   // bound and for anyone reading the state.
   fill_ghosts();

@@ -9,8 +9,8 @@
 // cohesive strength, debonding for good where the interfacial tension exceeds it, or
 // unilateral; after each step the bond state is carried with the interfaces
 // (gfm/interface_state_transport.hpp) and touching surfaces are closed into contacts
-// (gfm/contact_closure.hpp). Not done yet: chemistry is not masked to real cells; the
-// levelset band beyond the ghost band moves with the far state's velocity (keep it at rest).
+// (gfm/contact_closure.hpp). Chemistry runs in each material's own cells only. Not done yet:
+// the levelset band beyond the ghost band moves with the far state's velocity (keep it at rest).
 // Tested by unit_tests/test_ghost_fluid.cpp; decks run it through run/multi_material_run.hpp.
 #pragma once
 #include <array>

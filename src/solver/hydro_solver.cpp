@@ -146,9 +146,9 @@ void HydroSolver::stage(int s, double dt) {
   apply_stress_constraints(material_, mesh_.shape(), u);
 }
 
-void HydroSolver::react(double dt) {
+void HydroSolver::react(double dt, const Pack5& phi, int material) {
   if (!material_.reactive) return;
-  const ChemistryStepReport r = pbxshock::react(material_, mesh_.shape(), conserved(), dt);
+  const ChemistryStepReport r = pbxshock::react(material_, mesh_.shape(), conserved(), dt, phi, material);
   long failed = r.failed_cells, any = 0;
   MPI_Allreduce(&failed, &any, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
   chemistry_substeps_ = std::max(chemistry_substeps_, r.most_substeps);

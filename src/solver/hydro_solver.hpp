@@ -29,9 +29,10 @@ class HydroSolver {
   void step(double dt);
   // The parts of a step, for a solver that couples several materials between them (the
   // ghost-fluid method fills every material's ghosts before any material's stage):
-  // stage s of TVD-RK3 (0, 1, 2) from ghosts already filled, and chemistry over dt.
+  // stage s of TVD-RK3 (0, 1, 2) from ghosts already filled, and chemistry over dt (only in
+  // the cells where levelset `material` of phi is >= 0, when phi is given).
   void stage(int s, double dt);
-  void react(double dt);
+  void react(double dt, const Pack5& phi = Pack5(), int material = -1);
 
   Pack5 conserved() const { return state_.material[0]; }
   const StatePacks& state() const { return state_; }
