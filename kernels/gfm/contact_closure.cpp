@@ -2,24 +2,17 @@
 #include "gfm/contact_closure.hpp"
 
 #include "levelset/pair_mid_surface.hpp"
-#include "strength/strength_model.hpp"
+#include "gfm/interface_side.hpp"
 
 namespace pbxshock {
 
 namespace {
-// One side at the cell: its velocity along N, normal stress (tension positive) and impedance.
-KOKKOS_INLINE_FUNCTION InterfaceSide cell_side(const FluxModel& fm, const Pack5& u, int p, int k, int j, int i,
-                                               const Real* N, Real* stiffness) {
+// One side at the cell, from its pack's state there, as the acoustic contact takes it.
+KOKKOS_INLINE_FUNCTION ProbeSide cell_side(const FluxModel& fm, const Pack5& u, int p, int k, int j, int i,
+                                           const Real* N) {
   Real q[max_flux_variables];
   for (int v = 0; v < fm.vars.nvar; ++v) q[v] = u(p, v, k, j, i);
-  const Primitive w = primitive_from_conserved(fm, q);
-  InterfaceSide side{0, -w.p, w.rho * math::sqrt(w.c2)};
-  for (int a = 0; a < 3; ++a) {
-    side.u_n += w.u[a] * N[a];
-    for (int b = 0; b < 3; ++b) side.sigma_nn += N[a] * w.S[stress_component(a, b)] * N[b];
-  }
-  *stiffness = w.rho * w.c2;
-  return side;
+  return probe_side(fm, q, N);
 }
 }  // namespace
 
@@ -39,13 +32,14 @@ void close_contact_gaps(const PatchShape& shape, const RealView2& dx, const Ghos
         if (!ms.oriented || !(math::fabs(ms.psi) <= reach)) continue;
         // Closed where the pair's law would hold the contact of the two cells' states.
         const Real N[3] = {-ms.n[0], -ms.n[1], -ms.n[2]};
-        Real stiff_a, stiff_b;
-        const InterfaceSide sa = cell_side(mats.model[a], mats.u[a], p, k, j, i, N, &stiff_a);
-        const InterfaceSide sb = cell_side(mats.model[b], mats.u[b], p, k, j, i, N, &stiff_b);
-        if (!(sa.impedance > 0 && sb.impedance > 0)) continue;
+        const ProbeSide sa = cell_side(mats.model[a], mats.u[a], p, k, j, i, N);
+        const ProbeSide sb = cell_side(mats.model[b], mats.u[b], p, k, j, i, N);
+        if (!(sa.w.rho > 0 && sa.w.c2 > 0 && sb.w.rho > 0 && sb.w.c2 > 0)) continue;
+        const InterfaceState contact = acoustic_contact(InterfaceSide{sa.un, sa.sigma_nn, sa.w.rho * math::sqrt(sa.w.c2)},
+                                                        InterfaceSide{sb.un, sb.sigma_nn, sb.w.rho * math::sqrt(sb.w.c2)});
         bool debond;
-        if (!interface_transmits(l, a, b, state, gap, math::fmax(stiff_a, stiff_b), acoustic_contact(sa, sb), &debond))
-          continue;
+        const Real stiffness = math::fmax(sa.w.rho * sa.w.c2, sb.w.rho * sb.w.c2);
+        if (!interface_transmits(l, a, b, state, gap, stiffness, contact, &debond)) continue;
         phi(p, a, k, j, i) = ms.psi;
         phi(p, b, k, j, i) = -ms.psi;
       }

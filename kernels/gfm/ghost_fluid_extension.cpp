@@ -4,21 +4,13 @@
 #include "gfm/exact_interface_riemann.hpp"
 #include "gfm/interface_riemann.hpp"
 #include "gfm/interface_laws.hpp"
+#include "gfm/interface_side.hpp"
 #include "gfm/probe_interpolation.hpp"
 #include "strength/strength_model.hpp"
 
 namespace pbxshock {
 
 namespace {
-// The normal stress n . S . n of a deviator stored as stress_component orders it (components
-// a 2D run does not store are zero in Primitive::S).
-KOKKOS_INLINE_FUNCTION Real normal_component(const Real* S, const Real* n) {
-  Real s = 0;
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) s += n[a] * S[stress_component(a, b)] * n[b];
-  return s;
-}
-
 // Negates the shear traction of one branch's rho S across the plane of normal n, keeping its
 // normal component: S <- S - 2 (t n^T + n t^T), t = S n - (n . S n) n. Then S n = (n.S n) n - t,
 // n . S n is unchanged and S stays traceless (t . n = 0). Only the stored components change.
@@ -36,21 +28,6 @@ KOKKOS_INLINE_FUNCTION void flip_shear_traction(Real* q, const VarLayout& v, int
       const int c = stress_component(a, b);
       if (c < v.n_stress) q[v.stress(branch, c)] = S[c] - 2 * (t[a] * n[b] + n[a] * t[b]);
     }
-}
-
-// One side of the interface at its probe: the primitive state, its velocity along N and its
-// normal stress (tension positive).
-struct ProbeSide {
-  Primitive w;
-  Real un, sigma_nn;
-};
-
-KOKKOS_INLINE_FUNCTION ProbeSide probe_side(const FluxModel& fm, const Real* q, const Real* N) {
-  ProbeSide s;
-  s.w = primitive_from_conserved(fm, q);
-  s.un = s.w.u[0] * N[0] + s.w.u[1] * N[1] + s.w.u[2] * N[2];
-  s.sigma_nn = -s.w.p + normal_component(s.w.S, N);
-  return s;
 }
 
 KOKKOS_INLINE_FUNCTION bool usable(const Primitive& w) { return w.rho > 0 && w.c2 > 0; }

@@ -114,8 +114,6 @@ long GhostFluidSolver::mark_debonded_cells(const Pack5& out) const {
   return pbxshock::mark_debonded_cells(mesh_.shape(), mesh_.dx(), levelsets_.phi(), count(), laws_, interface_reach(), out);
 }
 
-bool GhostFluidSolver::unbonded(Real s, int a, int b) { return pair_unbonded(s, material_pair(a, b)); }
-
 void GhostFluidSolver::fill_ghosts() {
   levelsets_.fill_ghosts();
   for (auto& solver : solvers_) solver->fill_ghosts(solver->conserved());

@@ -81,8 +81,6 @@ class GhostFluidSolver {
   // Marks (0/1, component 0 of out) the cells beside interfaces that started bonded and have
   // debonded; returns how many of this rank's cells lie on them (gfm/debonded_interface.hpp).
   long mark_debonded_cells(const Pack5& out) const;
-  // Whether pair (a, b) is not bonded at the bond-state value s (unbonded, or debonded there).
-  static bool unbonded(Real s, int a, int b);
 
  private:
   void set_interface_laws(const GhostFluidSettings& settings, double h);
