@@ -108,7 +108,7 @@ static void BM_MaxwellStressRate(benchmark::State& state) {
   Pack5 du("du", pr.mesh->num_local(), pr.material.vars.nvar, s.total(2), s.total(1), s.total(0));
   Pack4 none;
   for (auto _ : state) {
-    add_stress_rate(pr.material, s, pr.solver->conserved(), none, pr.mesh->dx(), du);
+    add_stress_rate(pr.material, s, pr.solver->conserved(), none, none, pr.mesh->dx(), du);
     Kokkos::fence();
   }
   state.counters["cells_per_s"] = benchmark::Counter(double(pr.cells()) * state.iterations(), benchmark::Counter::kIsRate);

@@ -101,7 +101,7 @@ TEST(Melting, LiquidShearStressAndViscousHeating) {
   const Mesh& mesh = *mesh_ptr;
   const auto& s = mesh.shape();
   Pack5 u("u", 1, 9, s.total(2), s.total(1), s.total(0)), du("du", 1, 9, s.total(2), s.total(1), s.total(0));
-  Pack4 T("T", 1, s.total(2), s.total(1), s.total(0));
+  Pack4 T("T", 1, s.total(2), s.total(1), s.total(0)), eta("eta", 1, s.total(2), s.total(1), s.total(0));
   const double rho = 1780, gdot = 1e8, T_cell = 1700, mu = 0.5;  // liquid (see the test above)
   auto h = Kokkos::create_mirror_view(u);
   const double S0[4] = {0, 0, 0, 0};
@@ -115,8 +115,9 @@ TEST(Melting, LiquidShearStressAndViscousHeating) {
       for (int v = 0; v < 9; ++v) h(0, v, 0, j, i) = q[v];
     }
   Kokkos::deep_copy(u, h);
-  compute_temperature(m, s, u, T);
-  add_stress_rate(m, s, u, T, mesh.dx(), du);
+  compute_temperature(m, s, u, T, Pack4());
+  compute_cell_viscosity(m, s, u, T, eta);
+  add_stress_rate(m, s, u, T, eta, mesh.dx(), du);
   auto hd = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), du);
   for (int j = s.begin(1); j < s.end(1); ++j)
     for (int i = s.begin(0); i < s.end(0); ++i) {

@@ -85,7 +85,7 @@ void shear_ramp_matches_series(int dim, int a, int b, double h) {
   Pack4 no_temperature;
   auto rate = [&](const Pack5& state, const Pack5& out) {
     Kokkos::deep_copy(out, 0.0);
-    add_stress_rate(m, s, state, no_temperature, mesh.dx(), out);
+    add_stress_rate(m, s, state, no_temperature, Pack4(), mesh.dx(), out);
   };
   auto for_stress_cells = [&](auto&& f) {
     for (int v = cons::count; v < nv; ++v)

@@ -67,7 +67,7 @@ double shear_layer_error(int n) {
     for (int stage = 0; stage < 3; ++stage) {
       exchange_halos(mesh.halo(), u);
       Kokkos::deep_copy(du, 0.0);
-      add_stress_rate(m, s, u, no_temperature, mesh.dx(), du);
+      add_stress_rate(m, s, u, no_temperature, Pack4(), mesh.dx(), du);
       if (stage == 0) rk3_first_stage(dt, u, du, u0);
       else rk3_combine(rk3_stage_weights[stage], dt, u0, du, u);
     }

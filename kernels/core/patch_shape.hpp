@@ -30,4 +30,13 @@ inline IndexBox interior_box(int np, const PatchShape& s) {
   return IndexBox{np, s.begin(2), s.end(2), s.begin(1), s.end(1), s.begin(0), s.end(0), IntView1()};
 }
 
+// A box grown by `layers` cells in each direction the mesh uses (kernels whose results the
+// interior's stencils read one layer out: temperatures, viscosities).
+inline IndexBox grown_box(IndexBox b, int dim, int layers) {
+  b.i0 -= layers; b.i1 += layers;
+  if (dim > 1) { b.j0 -= layers; b.j1 += layers; }
+  if (dim > 2) { b.k0 -= layers; b.k1 += layers; }
+  return b;
+}
+
 }  // namespace pbxshock

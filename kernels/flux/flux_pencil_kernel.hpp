@@ -16,6 +16,7 @@
 #include "flux/llf_eno3_face.hpp"
 #include "flux/material_flux.hpp"
 #include "flux/positivity_limiter.hpp"
+#include "flux/transported_variables.hpp"
 #include "flux/split_flux_divergence.hpp"
 #include "recon/characteristic.hpp"
 
@@ -23,7 +24,10 @@ namespace pbxshock {
 
 namespace flux_pencil {
 
-constexpr int exact_variable_count_limit = 15;
+// The window sizes of layouts without an exact-count instantiation: the run-time count nv of
+// transported variables is at most the window.
+constexpr int generic_window = 32;
+constexpr bool is_exact_count(int nvmax) { return nvmax != generic_window && nvmax != max_flux_variables; }
 
 // Lanes run along i for the y and z sweeps, along j for the x sweep.
 constexpr int lane_dir(int dir) { return dir == 0 ? 1 : 0; }
@@ -42,15 +46,16 @@ inline IndexBox pencil_starts(int np, const PatchShape& s, int dir, int lanes) {
   return b;
 }
 
-// NVMAX sizes the register window. Up to exact_variable_count_limit it is the material's exact
-// variable count (5 fluid, 9 solid, 13 reacting solid in 2D), so the variable loops unroll:
-// 1.4x faster than a runtime count on the 13-variable HMX step (perf/RESULTS.md). Larger
-// windows hold a runtime count nvar <= NVMAX.
+// NVMAX sizes the register window. Unless it is a generic window it is the material's exact
+// count of transported variables (transported_variables.hpp: 5 fluid, 8 solid, 12 reacting
+// solid in 2D), so the variable loops unroll: 1.4x faster than a runtime count on the HMX step
+// (perf/RESULTS.md). Generic windows hold a runtime count nv <= NVMAX.
 template <int DIR, int LANES, int NVMAX, EosFamily F, bool CHARACTERISTIC>
 void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& shape, const Pack5& u,
             const RealView2& dx, const Pack5& du, bool accumulate, const PatchSet& patches) {
   constexpr int nvmax = NVMAX;
-  const int nvar = mat.vars.nvar;
+  const TransportedVariables tv = transported_variables(mat.vars);
+  const int ntransported = tv.count;
   constexpr int width = 6;  // cells n-3..n+2 feed the face n-1/2
   constexpr int LD = lane_dir(DIR);
   // Cells ahead to prefetch: along x a line holds 8 cells, so 8; across rows, 4 rows.
@@ -69,7 +74,7 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
       else if constexpr (DIR == 1) j = n;
       else k = n;
     };
-    const int nv = NVMAX <= exact_variable_count_limit ? NVMAX : nvar;
+    const int nv = is_exact_count(NVMAX) ? NVMAX : ntransported;
     // The window: per slot a cell's q and f, and their differences from the previous cell
     // along the line (dq, df: what the face reconstruction needs), and its signal speed.
     Real q[width][nvmax][LANES], f[width][nvmax][LANES], dq[width][nvmax][LANES], df[width][nvmax][LANES];
@@ -89,7 +94,7 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
         const long var_stride = long(u.stride(1));
         const long lane_stride = LD == 0 ? 1 : long(u.stride(3));
         for (int v = 0; v < nv; ++v)
-          for (int l = 0; l < LANES; ++l) qc[v][l] = lane0_cell[v * var_stride + l * lane_stride];
+          for (int l = 0; l < LANES; ++l) qc[v][l] = lane0_cell[tv.var[v] * var_stride + l * lane_stride];
         // Ask for the cell prefetch_distance ahead along the line, every lane's line of every
         // variable, and for its du (read back by the accumulating sweeps).
         const int ahead = n + prefetch_distance < last + 2 ? n + prefetch_distance : last + 2;
@@ -100,8 +105,8 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
         const long du_var_stride = long(du.stride(1)), du_lane_stride = LD == 0 ? 1 : long(du.stride(3));
         for (int v = 0; v < nv; ++v)
           for (int l = 0; l < LANES; l += (LD == 0 && LANES > 1 ? LANES - 1 : 1)) {
-            prefetch_for_read(next_cell + v * var_stride + l * lane_stride);
-            if (accumulate) prefetch_for_read(next_du + v * du_var_stride + l * du_lane_stride);
+            prefetch_for_read(next_cell + tv.var[v] * var_stride + l * lane_stride);
+            if (accumulate) prefetch_for_read(next_du + tv.var[v] * du_var_stride + l * du_lane_stride);
           }
       }
       Real fluid[5][LANES];  // u_x, u_y, u_z, p, c^2
@@ -120,9 +125,10 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
         const VarLayout& vl = mat.vars;
         Real inv_rho[LANES];
         for (int l = 0; l < LANES; ++l) inv_rho[l] = 1.0 / qc[cons::density][l];
+        const int nc = tv.stress_per_branch;
         for (int b = 0; b < vl.n_branches; ++b)
-          for (int c = 0; c < vl.n_stress; ++c)
-            for (int l = 0; l < LANES; ++l) S[c][l] += qc[vl.stress(b, c)][l] * inv_rho[l];
+          for (int c = 0; c < nc; ++c)
+            for (int l = 0; l < LANES; ++l) S[tv.component[c]][l] += qc[cons::count + b * nc + c][l] * inv_rho[l];
         if (vl.n_branches > 0)
           for (int l = 0; l < LANES; ++l) fluid[4][l] += 4.0 / 3.0 * mat.shear_modulus * inv_rho[l];
       }
@@ -291,7 +297,7 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
           // the x sweep's face loop.
           int k, j, i;
           cell(n - 1, 0, k, j, i);
-          Real* const out = &du(p, v, k, j, i);
+          Real* const out = &du(p, tv.var[v], k, j, i);
           const long lane_stride = LD == 0 ? 1 : long(du.stride(3));
           for (int l = 0; l < LANES; ++l) {
             const Real d = -(face[v][l] - left_face[v][l]) * inv_dx;
@@ -299,6 +305,17 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
           }
         }
         for (int l = 0; l < LANES; ++l) left_face[v][l] = face[v][l];
+      }
+      if (tv.skips_zz && !accumulate && n > first) {
+        // The zz components are not transported: their rate starts from zero (the stress
+        // rate adds its source; the stage's constraint then overwrites them).
+        int k, j, i;
+        cell(n - 1, 0, k, j, i);
+        const long lane_stride = LD == 0 ? 1 : long(du.stride(3));
+        for (int b = 0; b < mat.vars.n_branches; ++b) {
+          Real* const out = &du(p, mat.vars.stress(b, 2), k, j, i);
+          for (int l = 0; l < LANES; ++l) out[l * lane_stride] = 0;
+        }
       }
       if (n == last) break;
       // Advance the window one cell: cell n + 3 replaces cell n - 3 in its slot (a ring, not
@@ -356,19 +373,26 @@ void flux_divergence_variant(const MaterialModel& mat, const SchemeParams& schem
   const Real lim = scheme.positivity_limiter ? stage_dt * shape.dim : 0;
   const FluxModel fm = flux_model(mat);
   const EosFamily family = eos_family(mat.eos.kind);
-  // Exact counts of the layouts in use: fluid 5; one branch 9 (2D) / 11 (3D); with species
-  // 13 / 15.
-  switch (mat.vars.nvar) {
+  // Exact counts of the transported layouts in use: fluid 5; one branch 8 (2D) / 11 (3D); with
+  // species 12 / 15; Estane's 6 lumped Maxwell branches for a 15 ns run in 2D, 23 (Us-Up).
+  const int nt = transported_variables(mat.vars).count;
+  switch (nt) {
     case 5: return launch_family<DIR, 5, C>(family, wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
-    case 9: return launch_family<DIR, 9, C>(family, wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
-    case 13: return launch_family<DIR, 13, C>(family, wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
+    case 8: return launch_family<DIR, 8, C>(family, wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
+    case 12: return launch_family<DIR, 12, C>(family, wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
     case 11: return launch_lanes<DIR, 11, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
     case 15: return launch_lanes<DIR, 15, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
+    case 23:
+      if constexpr (!C)
+        if (family == EosFamily::us_up)
+          return launch_lanes<DIR, 23, EosFamily::us_up, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
+      break;
     default: break;
   }
-  if (mat.vars.nvar <= 32) return launch_lanes<DIR, 32, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
+  if (nt <= generic_window)
+    return launch_lanes<DIR, generic_window, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
   // Many Maxwell branches: one lane keeps the window small.
-  PBX_DEVICE_ASSERT(mat.vars.nvar <= max_flux_variables, "too many variables for the flux kernel");
+  PBX_DEVICE_ASSERT(nt <= max_flux_variables, "too many variables for the flux kernel");
   launch<DIR, 1, max_flux_variables, EosFamily::any, C>(fm, b, lim, shape, u, dx, du, accumulate, patches);
 }
 

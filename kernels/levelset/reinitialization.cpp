@@ -8,38 +8,48 @@ namespace pbxshock {
 namespace {
 // Russo-Smereka's estimate of the distance to the contour, D = phi0 / |grad phi0|, with
 // |grad phi0| per direction the largest of the central and one-sided differences (so that D
-// never exceeds the distance by much); and whether the cell is beside the contour (phi0
-// changes sign to a neighbour). D also decides the band: phi0 itself may be far from a distance.
+// never exceeds the distance by much). D also decides the band: phi0 itself may be far from a
+// distance.
 KOKKOS_INLINE_FUNCTION Real estimated_distance(const Pack5& phi0, const RealView2& dx, int dim, int p, int m, int k,
-                                               int j, int i, bool& beside_contour, Real& h) {
+                                               int j, int i) {
   const Real c0 = phi0(p, m, k, j, i);
-  beside_contour = false;
-  h = dx(p, 0);
   Real grad0_sq = 0;
   for (int d = 0; d < dim; ++d) {
     const int di = d == 0, dj = d == 1, dk = d == 2;
     const Real lo0 = phi0(p, m, k - dk, j - dj, i - di), hi0 = phi0(p, m, k + dk, j + dj, i + di);
-    beside_contour = beside_contour || lo0 * c0 <= 0 || hi0 * c0 <= 0;
     const Real g = math::fmax(math::fmax(0.5 * math::fabs(hi0 - lo0), math::fabs(hi0 - c0)),
                               math::fmax(math::fabs(c0 - lo0), 1e-300)) / dx(p, d);
     grad0_sq += g * g;
-    h = math::fmin(h, dx(p, d));
   }
   return c0 / math::sqrt(grad0_sq);
 }
 }  // namespace
 
-void reinitialization_rate(const PatchShape& shape, const RealView2& dx, const Pack5& phi0, const Pack5& phi,
+void estimate_distance(const PatchShape& shape, const RealView2& dx, const Pack5& phi0, int component,
+                       const Pack5& distance) {
+  const int dim = shape.dim, m = component;
+  par_for("levelset_distance_estimate", grown_box(interior_box(int(phi0.extent(0)), shape), dim, 1),
+          KOKKOS_LAMBDA(int p, int k, int j, int i) { distance(p, m, k, j, i) = estimated_distance(phi0, dx, dim, p, m, k, j, i); });
+}
+
+void reinitialization_rate(const PatchShape& shape, const RealView2& dx, const Pack5& distance, const Pack5& phi,
                            int component, Real band, const Pack5& dphi, const PatchSet& patches) {
   const int dim = shape.dim, m = component;
   par_for("levelset_reinitialization_rate", restrict_to(interior_box(int(phi.extent(0)), shape), patches), KOKKOS_LAMBDA(int p, int k, int j, int i) {
-    bool beside_contour;
-    Real h;
-    const Real distance0 = estimated_distance(phi0, dx, dim, p, m, k, j, i, beside_contour, h);
-    const Real c0 = phi0(p, m, k, j, i);
+    const Real distance0 = distance(p, m, k, j, i);
     Real rate = 0;
     if (math::fabs(distance0) <= band) {
-      const Real s = c0 > 0 ? 1.0 : (c0 < 0 ? -1.0 : 0.0);
+      // D has phi0's sign (|grad phi0| > 0), so the contour lies between two cells exactly
+      // where D changes sign.
+      Real h = dx(p, 0);
+      bool beside_contour = false;
+      for (int d = 0; d < dim; ++d) {
+        const int di = d == 0, dj = d == 1, dk = d == 2;
+        beside_contour = beside_contour || distance(p, m, k - dk, j - dj, i - di) * distance0 <= 0 ||
+                         distance(p, m, k + dk, j + dj, i + di) * distance0 <= 0;
+        h = math::fmin(h, dx(p, d));
+      }
+      const Real s = distance0 > 0 ? 1.0 : (distance0 < 0 ? -1.0 : 0.0);
       const Real c = phi(p, m, k, j, i);
       if (beside_contour) {
         rate = -(s * math::fabs(c) - distance0) / h;
@@ -62,13 +72,10 @@ void reinitialization_rate(const PatchShape& shape, const RealView2& dx, const P
   });
 }
 
-void hold_far_cells_at_band(const PatchShape& shape, const RealView2& dx, const Pack5& phi0, const Pack5& phi,
-                            int component, Real band) {
-  const int dim = shape.dim, m = component;
+void hold_far_cells_at_band(const PatchShape& shape, const Pack5& distance, const Pack5& phi, int component, Real band) {
+  const int m = component;
   par_for("levelset_hold_far_cells", interior_box(int(phi.extent(0)), shape), KOKKOS_LAMBDA(int p, int k, int j, int i) {
-    bool beside_contour;
-    Real h;
-    const Real distance0 = estimated_distance(phi0, dx, dim, p, m, k, j, i, beside_contour, h);
+    const Real distance0 = distance(p, m, k, j, i);
     if (math::fabs(distance0) > band) phi(p, m, k, j, i) = distance0 > 0 ? band : -band;
   });
 }

@@ -9,15 +9,20 @@
 
 namespace pbxshock {
 
-// The pseudo-time rate in the interior cells whose estimated distance phi0 / |grad phi0| is at
-// most band (m); 0 elsewhere. phi and phi0 need 3 filled ghost layers. Only the patches of
-// `patches` are visited.
-void reinitialization_rate(const PatchShape& shape, const RealView2& dx, const Pack5& phi0, const Pack5& phi,
+// D = phi0 / |grad phi0|, Russo & Smereka's estimate of the distance, over the interior and
+// one ghost layer of every patch: computed once per reinitialization (the rate needs it in
+// every pseudo-stage). phi0 needs 2 filled ghost layers.
+void estimate_distance(const PatchShape& shape, const RealView2& dx, const Pack5& phi0, int component,
+                       const Pack5& distance);
+
+// The pseudo-time rate in the interior cells whose estimated distance D (estimate_distance's)
+// is at most band (m); 0 elsewhere. D has phi0's sign. phi needs 3 filled ghost layers. Only
+// the patches of `patches` are visited.
+void reinitialization_rate(const PatchShape& shape, const RealView2& dx, const Pack5& distance, const Pack5& phi,
                            int component, Real band, const Pack5& dphi, const PatchSet& patches = PatchSet());
 
 // After the iterations: phi = +-band in the cells beyond the band by that estimate, which the
 // iterations left at phi0 (itself no distance there).
-void hold_far_cells_at_band(const PatchShape& shape, const RealView2& dx, const Pack5& phi0, const Pack5& phi,
-                            int component, Real band);
+void hold_far_cells_at_band(const PatchShape& shape, const Pack5& distance, const Pack5& phi, int component, Real band);
 
 }  // namespace pbxshock

@@ -5,6 +5,8 @@
 // figures; docs/materials.md).
 #include "stress/stress_rate.hpp"
 
+#include <stdexcept>
+
 #include "core/par_for.hpp"
 #include "flux/material_flux.hpp"
 #include "stress/velocity_gradient.hpp"
@@ -27,22 +29,17 @@ KOKKOS_INLINE_FUNCTION Real cell_pressure(const MaterialModel& m, const Pack5& u
   return eos_pressure(m.eos, c.rho, c.e);
 }
 
-KOKKOS_INLINE_FUNCTION Real cell_eta(const MaterialModel& m, const Pack5& u, const Pack4& T, int p, int k, int j, int i) {
-  const Real Tc = m.strength.melt.enabled ? T(p, k, j, i) : 0.0;
-  return cell_viscosity(m, Tc, m.strength.melt.enabled ? cell_pressure(m, u, p, k, j, i) : 0.0);
-}
-
-// The viscous traction on the face between cell (k, j, i) and its neighbour along +x_b: the
-// row b of 2 eta D^d at the face, and the face velocity for its work. Compact: the normal
+// The viscous traction on the face between cell c0 = (k, j, i) and its neighbour c1 along +x_b:
+// the row b of 2 eta D^d at the face, and the face velocity for its work. Compact: the normal
 // derivatives du_a/dx_b are the one-cell differences across the face, the tangential ones the
-// mean of the two cells' central differences, eta the mean of the two cells'. Both cells
-// beside a face call this with the same arguments, so the flux is conservative bit for bit.
-KOKKOS_INLINE_FUNCTION void viscous_face_row(const MaterialModel& m, const Pack5& u, const Pack4& T, int p, int k, int j,
-                                             int i, int dim, const Real* h, int b, Real* s, Real* face_velocity) {
+// mean of the two cells' central differences L0 and L1, eta the mean of the two cells'
+// viscosities (eta_face, given). Both cells beside a face call this with the same arguments,
+// so the flux is conservative bit for bit.
+KOKKOS_INLINE_FUNCTION void viscous_face_row(const Pack5& u, int p, int k, int j, int i, int dim, const Real* h, int b,
+                                             const Real L0[3][3], const Real L1[3][3], Real eta_face, Real* s,
+                                             Real* face_velocity) {
   const int di = b == 0, dj = b == 1, dk = b == 2;
-  Real L0[3][3], L1[3][3], L[3][3], D[3][3], W[3][3];
-  velocity_gradient(u, p, k, j, i, dim, h, L0);
-  velocity_gradient(u, p, k + dk, j + dj, i + di, dim, h, L1);
+  Real L[3][3], D[3][3], W[3][3];
   for (int a = 0; a < 3; ++a)
     for (int c = 0; c < 3; ++c) L[a][c] = 0.5 * (L0[a][c] + L1[a][c]);
   for (int a = 0; a < 3; ++a) {
@@ -51,15 +48,20 @@ KOKKOS_INLINE_FUNCTION void viscous_face_row(const MaterialModel& m, const Pack5
     face_velocity[a] = 0.5 * (ua + ub);
   }
   strain_rates(L, D, W);
-  const Real eta = 0.5 * (cell_eta(m, u, T, p, k, j, i) + cell_eta(m, u, T, p, k + dk, j + dj, i + di));
-  for (int a = 0; a < 3; ++a) s[a] = 2.0 * eta * D[a][b];
+  for (int a = 0; a < 3; ++a) s[a] = 2.0 * eta_face * D[a][b];
+}
+
+// A cell's viscosity: the model's constant, or the field compute_cell_viscosity filled when
+// it varies (the melt switch).
+KOKKOS_INLINE_FUNCTION Real cell_eta(const MaterialModel& m, const Pack4& eta, int p, int k, int j, int i) {
+  return eta.data() ? eta(p, k, j, i) : cell_viscosity(m, 0.0, 0.0);
 }
 
 // NB, NS, DIM: the branch count, stress components and dimension when fixed at compile time
 // (0: the run's), so the common case (one branch, plane strain) has no run-time loop counts.
 template <int NB, int NS, int DIM>
 void launch_stress_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const Pack4& temperature,
-                        const RealView2& dx, const Pack5& du, const PatchSet& patches) {
+                        const Pack4& viscosity, const RealView2& dx, const Pack5& du, const PatchSet& patches) {
   const VarLayout v = m.vars;
   const bool viscous = has_viscous_stress(m);
   const int dim = DIM > 0 ? DIM : shape.dim;
@@ -89,12 +91,24 @@ void launch_stress_rate(const MaterialModel& m, const PatchShape& shape, const P
     }
     if (!viscous) return;
     // d(rho u_a)/dt += d(2 eta D_ab)/dx_b ; d(rho E)/dt += d(2 eta D_ab u_a)/dx_b, as
-    // differences of the face tractions.
+    // differences of the face tractions. A face where eta is zero carries none, so its
+    // neighbour's gradient is not computed (a solid crystal below its melting point).
+    const Real eta_c = cell_eta(m, viscosity, p, k, j, i);
     for (int b = 0; b < dim; ++b) {
       const int di = b == 0, dj = b == 1, dk = b == 2;
-      Real sp[3], sm[3], up[3], um[3];
-      viscous_face_row(m, u, temperature, p, k, j, i, dim, h, b, sp, up);
-      viscous_face_row(m, u, temperature, p, k - dk, j - dj, i - di, dim, h, b, sm, um);
+      Real sp[3] = {0, 0, 0}, sm[3] = {0, 0, 0}, up[3] = {0, 0, 0}, um[3] = {0, 0, 0};
+      const Real eta_plus = 0.5 * (eta_c + cell_eta(m, viscosity, p, k + dk, j + dj, i + di));
+      const Real eta_minus = 0.5 * (cell_eta(m, viscosity, p, k - dk, j - dj, i - di) + eta_c);
+      if (eta_plus == 0 && eta_minus == 0) continue;
+      Real Ln[3][3];
+      if (eta_plus != 0) {
+        velocity_gradient(u, p, k + dk, j + dj, i + di, dim, h, Ln);
+        viscous_face_row(u, p, k, j, i, dim, h, b, L, Ln, eta_plus, sp, up);
+      }
+      if (eta_minus != 0) {
+        velocity_gradient(u, p, k - dk, j - dj, i - di, dim, h, Ln);
+        viscous_face_row(u, p, k - dk, j - dj, i - di, dim, h, b, Ln, L, eta_minus, sm, um);
+      }
       const Real inv = 1.0 / h[b];
       Real work = 0;
       for (int a = 0; a < 3; ++a) {
@@ -108,12 +122,25 @@ void launch_stress_rate(const MaterialModel& m, const PatchShape& shape, const P
 
 }  // namespace
 
+bool has_variable_viscosity(const MaterialModel& m) { return m.strength.melt.enabled; }
+
+void compute_cell_viscosity(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const Pack4& temperature,
+                            const Pack4& viscosity, const PatchSet& patches) {
+  IndexBox b = grown_box(restrict_to(interior_box(int(u.extent(0)), shape), patches), shape.dim, 1);
+  par_for("cell_viscosity", b, KOKKOS_LAMBDA(int p, int k, int j, int i) {
+    const Real T = temperature(p, k, j, i);
+    viscosity(p, k, j, i) = cell_viscosity(m, T, cell_pressure(m, u, p, k, j, i));
+  });
+}
+
 void add_stress_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const Pack4& temperature,
-                     const RealView2& dx, const Pack5& du, const PatchSet& patches) {
+                     const Pack4& viscosity, const RealView2& dx, const Pack5& du, const PatchSet& patches) {
   if (m.vars.n_branches == 0 && !has_viscous_stress(m)) return;
+  if (has_variable_viscosity(m) && !viscosity.data())
+    throw std::invalid_argument("add_stress_rate: this model's viscosity varies; give compute_cell_viscosity's field");
   if (m.vars.n_branches == 1 && m.vars.n_stress == 4 && shape.dim == 2)
-    return launch_stress_rate<1, 4, 2>(m, shape, u, temperature, dx, du, patches);
-  launch_stress_rate<0, 0, 0>(m, shape, u, temperature, dx, du, patches);
+    return launch_stress_rate<1, 4, 2>(m, shape, u, temperature, viscosity, dx, du, patches);
+  launch_stress_rate<0, 0, 0>(m, shape, u, temperature, viscosity, dx, du, patches);
 }
 
 }  // namespace pbxshock

@@ -10,9 +10,20 @@
 
 namespace pbxshock {
 
+// Whether a cell's viscosity varies (with T and p, under the melt switch): then the stress
+// rate reads it from a field compute_cell_viscosity fills, one EOS evaluation per cell where
+// each of a cell's four faces evaluated both of its cells'.
+bool has_variable_viscosity(const MaterialModel& m);
+
+// viscosity(p, k, j, i) = the model's eta(T, p) over the interior and one ghost layer of the
+// patches of `patches`, from the temperatures over the same cells.
+void compute_cell_viscosity(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const Pack4& temperature,
+                            const Pack4& viscosity, const PatchSet& patches = PatchSet());
+
 // temperature is (patch, k, j, i), valid over the interior and one ghost layer; it is only
-// read when the model melts. Only the patches of `patches` are visited.
+// read when the model melts. viscosity is compute_cell_viscosity's field when
+// has_variable_viscosity(m), else empty. Only the patches of `patches` are visited.
 void add_stress_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const Pack4& temperature,
-                     const RealView2& dx, const Pack5& du, const PatchSet& patches = PatchSet());
+                     const Pack4& viscosity, const RealView2& dx, const Pack5& du, const PatchSet& patches = PatchSet());
 
 }  // namespace pbxshock

@@ -7,12 +7,16 @@
 
 namespace pbxshock {
 
-// T over the interior and one ghost layer in each used direction (ghosts must be filled).
-// Both visit only the patches of `patches`.
+// T over the interior and one ghost layer in each used direction (ghosts must be filled), and
+// the cells' conductivities k(T, Y) over the same cells when `conductivity` is given (a
+// conducting model). Both kernels visit only the patches of `patches`.
 void compute_temperature(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const Pack4& T,
-                         const PatchSet& patches = PatchSet());
+                         const Pack4& conductivity, const PatchSet& patches = PatchSet());
 
-void add_conduction(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const Pack4& T,
+// d(rho E)/dt += div(k grad T) from compute_temperature's T and conductivity. Each cell's k
+// is evaluated once per stage there, where each of its faces evaluated it here (4 table
+// look-ups per species and cell, 5 cells per cell).
+void add_conduction(const MaterialModel& m, const PatchShape& shape, const Pack4& T, const Pack4& conductivity,
                     const RealView2& dx, const Pack5& du, const PatchSet& patches = PatchSet());
 
 // Temperature of one cell of a pack: the one formula every kernel uses.

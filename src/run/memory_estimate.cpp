@@ -11,6 +11,7 @@
 #include "ghost/ghost_map.hpp"
 #include "mesh/quadtree.hpp"
 #include "output/derived_fields.hpp"
+#include "stress/stress_rate.hpp"
 
 namespace pbxshock {
 
@@ -85,11 +86,13 @@ MemoryEstimate estimate_memory(const MeshSpec& mesh, const MaterialModel& materi
   };
 
   // HydroSolver: conserved state and its levelset (StatePacks), the RK3 copies u0 and du, and
-  // the cell temperatures; Simulation: the output fields. All over ghosts too.
+  // the cell temperatures, conductivities and viscosities; Simulation: the output fields. All over ghosts too.
   view("conserved state", np * nvar * cells * real);
   view("levelset", np * 1 * cells * real);
   view("RK3 stages", 2 * np * nvar * cells * real);
   if (needs_temperature(material)) view("cell temperatures", np * cells * real);
+  if (material.conduction) view("cell conductivities", np * cells * real);
+  if (has_variable_viscosity(material)) view("cell viscosities", np * cells * real);
   view("output fields", np * nfields * cells * real);
 
   // Mesh: the replicated tree (every rank holds every patch's node and its map entry), this
@@ -138,7 +141,8 @@ MemoryEstimate estimate_run_memory(const RunConfig& c, int nranks, double np) {
   for (const auto& m : c.materials)
     if (m.model.vars.nvar > widest->vars.nvar) widest = &m.model;
   MemoryEstimate e;
-  const char* per_material[] = {"conserved state", "levelset", "RK3 stages", "cell temperatures", "output fields"};
+  const char* per_material[] = {"conserved state", "levelset", "RK3 stages", "cell temperatures", "cell conductivities", "cell viscosities",
+                                "output fields"};
   double composite_fields = 1;  // the material id, then at most every material's fields
   for (const auto& m : c.materials) {
     const MemoryEstimate one = estimate_memory(c.mesh, m.model, {}, nranks, np);

@@ -47,6 +47,9 @@ HydroSolver::HydroSolver(Mesh& mesh, const MaterialModel& material, const Scheme
   du_ = Pack5("rk3_du",  // zeroed: rk3_combine streams over its ghosts too
               np, nvar, s.total(2), s.total(1), s.total(0));
   if (needs_temperature(material)) temperature_ = Pack4("cell_temperature", np, s.total(2), s.total(1), s.total(0));
+  if (material.conduction) conductivity_ = Pack4("cell_conductivity", np, s.total(2), s.total(1), s.total(0));
+  if (has_variable_viscosity(material))
+    viscosity_ = Pack4("cell_viscosity", np, s.total(2), s.total(1), s.total(0));
   const BoundaryConditions& bc = mesh.boundaries();
   inflow_rate_ = piston_inflow_rate(bc.inflow_density, bc.inflow_energy);
 }
@@ -122,9 +125,10 @@ void HydroSolver::compute_rate(const Pack5& u, double dt) {
   add_flux_divergence<0>(material_, scheme_, s, u, mesh_.dx(), du_, false, dt, active_);
   if (s.dim > 1) add_flux_divergence<1>(material_, scheme_, s, u, mesh_.dx(), du_, true, dt, active_);
   if (s.dim > 2) add_flux_divergence<2>(material_, scheme_, s, u, mesh_.dx(), du_, true, dt, active_);
-  if (needs_temperature(material_)) compute_temperature(material_, s, u, temperature_, active_);
-  add_stress_rate(material_, s, u, temperature_, mesh_.dx(), du_, active_);
-  add_conduction(material_, s, u, temperature_, mesh_.dx(), du_, active_);
+  if (needs_temperature(material_)) compute_temperature(material_, s, u, temperature_, conductivity_, active_);
+  if (viscosity_.data()) compute_cell_viscosity(material_, s, u, temperature_, viscosity_, active_);
+  add_stress_rate(material_, s, u, temperature_, viscosity_, mesh_.dx(), du_, active_);
+  add_conduction(material_, s, temperature_, conductivity_, mesh_.dx(), du_, active_);
 }
 
 void HydroSolver::step(double dt) {

@@ -70,6 +70,8 @@ class HydroSolver {
   StatePacks state_;
   Pack5 u0_, du_;
   Pack4 temperature_;  // cell temperatures for conduction and the melt switch
+  Pack4 conductivity_;  // cell conductivities k(T, Y) when the model conducts
+  Pack4 viscosity_;    // cell viscosities where they vary (the melt switch); else empty
   int chemistry_substeps_ = 0;
   PatchSet active_;
 };

@@ -20,7 +20,7 @@ LevelsetTransport::LevelsetTransport(Mesh& mesh, int count, const LevelsetSettin
   phi_ = alloc("levelsets");
   start_ = alloc("levelsets_stage_start");
   rate_ = alloc("levelsets_rate");
-  phi0_ = alloc("levelsets_before_reinit");
+  distance0_ = alloc("levelset_distance_estimate");
   near_ = IntView1("levelset_patch_near_contour", np);
   near_ids_ = IntView1("levelset_patches_near_contour", np);
   x0_ = patch_corners(mesh);
@@ -59,7 +59,7 @@ void LevelsetTransport::reinitialize_all() { reinitialize_components(0, int(phi_
 void LevelsetTransport::reinitialize_components(int first, int last) {
   fill_ghosts();
   Kokkos::deep_copy(rate_, 0.0);
-  Kokkos::deep_copy(phi0_, phi_);
+  for (int c = first; c < last; ++c) estimate_distance(mesh_.shape(), mesh_.dx(), phi_, c, distance0_);
   PatchSet patches;
   if (settings_.skip_far_patches) {
     mark_patches_near_contour(mesh_.shape(), phi_, band_, near_);
@@ -70,12 +70,12 @@ void LevelsetTransport::reinitialize_components(int first, int last) {
     for (int stage = 0; stage < 3; ++stage) {
       if (stage > 0) fill_ghosts();
       for (int c = first; c < last; ++c)
-        reinitialization_rate(mesh_.shape(), mesh_.dx(), phi0_, phi_, c, band_, rate_, patches);
+        reinitialization_rate(mesh_.shape(), mesh_.dx(), distance0_, phi_, c, band_, rate_, patches);
       if (stage == 0) rk3_first_stage(dtau, phi_, rate_, start_, patches);
       else rk3_combine(rk3_stage_weights[stage], dtau, start_, rate_, phi_, patches);
     }
   for (int c = first; c < last; ++c) {
-    hold_far_cells_at_band(mesh_.shape(), mesh_.dx(), phi0_, phi_, c, band_);
+    hold_far_cells_at_band(mesh_.shape(), distance0_, phi_, c, band_);
     clamp_outside_band(mesh_.shape(), phi_, c, band_);
   }
   fill_ghosts();
