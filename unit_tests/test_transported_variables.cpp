@@ -19,10 +19,11 @@ TEST(TransportedVariables, PlaneStrainLeavesOutEachBranchesZz) {
   ASSERT_EQ(hmx.count, 12);
   const int hmx_vars[12] = {0, 1, 2, 3, 4, 5, 6, 8, 9, 10, 11, 12};
   for (int v = 0; v < 12; ++v) EXPECT_EQ(hmx.var[v], hmx_vars[v]) << v;
-  // Estane, 6 Maxwell branches: 29 variables, 23 transported; branch b's xy is 5 + 4 b + 3.
-  const TransportedVariables estane = transported_variables(make_layout(2, 6, false));
-  ASSERT_EQ(estane.count, 23);
-  for (int b = 0; b < 6; ++b) {
+  // Estane as the corner deck lumps it, 7 Maxwell branches: 33 variables, 26 transported;
+  // branch b's xy is 5 + 4 b + 3.
+  const TransportedVariables estane = transported_variables(make_layout(2, 7, false));
+  ASSERT_EQ(estane.count, 26);
+  for (int b = 0; b < 7; ++b) {
     EXPECT_EQ(estane.var[5 + 3 * b], 5 + 4 * b);
     EXPECT_EQ(estane.var[5 + 3 * b + 1], 5 + 4 * b + 1);
     EXPECT_EQ(estane.var[5 + 3 * b + 2], 5 + 4 * b + 3);
@@ -112,12 +113,12 @@ MaterialModel estane_like() {
   MaterialModel m;
   m.eos = testing_helpers::us_up_eos(1190, 1750, 2.2, 1.0);
   m.strength.kind = StrengthKind::maxwell;
-  m.strength.n_branches = 6;
-  for (int b = 0; b < 6; ++b) {
+  m.strength.n_branches = 7;
+  for (int b = 0; b < 7; ++b) {
     m.strength.G[b] = 1e8 * (b + 1);
     m.strength.inv_tau[b] = 1e9 / (b + 1);
   }
-  m.vars = make_layout(2, 6, false);
+  m.vars = make_layout(2, 7, false);
   return m;
 }
 
@@ -131,8 +132,8 @@ TEST(TransportedVariables, ZzChangesNoOtherRateOfAReactingHmx) {
   expect_zz_changes_nothing_else(m, true);
 }
 
-TEST(TransportedVariables, ZzChangesNoOtherRateOfAnEstaneWithSixBranches) {
-  const MaterialModel m = estane_like();  // 29 variables, exact-count window 23 (Us-Up)
+TEST(TransportedVariables, ZzChangesNoOtherRateOfAnEstaneWithSevenBranches) {
+  const MaterialModel m = estane_like();  // 33 variables, exact-count window 26 (Us-Up)
   expect_zz_changes_nothing_else(m, false);
   expect_zz_changes_nothing_else(m, true);  // the characteristic variant's generic window
 }

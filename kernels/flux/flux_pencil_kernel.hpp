@@ -374,7 +374,8 @@ void flux_divergence_variant(const MaterialModel& mat, const SchemeParams& schem
   const FluxModel fm = flux_model(mat);
   const EosFamily family = eos_family(mat.eos.kind);
   // Exact counts of the transported layouts in use: fluid 5; one branch 8 (2D) / 11 (3D); with
-  // species 12 / 15; Estane's 6 lumped Maxwell branches for a 15 ns run in 2D, 23 (Us-Up).
+  // species 12 / 15; Estane in 2D lumped for a 15 ns run (the corner deck), 26: an elastic
+  // branch and 6 relaxing ones (Us-Up).
   const int nt = transported_variables(mat.vars).count;
   switch (nt) {
     case 5: return launch_family<DIR, 5, C>(family, wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
@@ -382,10 +383,10 @@ void flux_divergence_variant(const MaterialModel& mat, const SchemeParams& schem
     case 12: return launch_family<DIR, 12, C>(family, wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
     case 11: return launch_lanes<DIR, 11, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
     case 15: return launch_lanes<DIR, 15, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
-    case 23:
+    case 26:
       if constexpr (!C)
         if (family == EosFamily::us_up)
-          return launch_lanes<DIR, 23, EosFamily::us_up, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
+          return launch_lanes<DIR, 26, EosFamily::us_up, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
       break;
     default: break;
   }

@@ -19,6 +19,14 @@ KOKKOS_FORCEINLINE_FUNCTION Real counted_rate(Real cell, bool ok, const Pack5& p
   return ok ? cell : bad_state_rate;
 }
 
+// Whether a cell does not count at all (deeper outside the material than its ghost band):
+// counted_rate would give it 0, so its state is not even read.
+template <bool MASKED>
+KOKKOS_FORCEINLINE_FUNCTION bool skipped(const Pack5& phi, int c, Real depth, int p, int k, int j, int i) {
+  if constexpr (MASKED) return !(phi(p, c, k, j, i) >= -depth);
+  return false;
+}
+
 // NV sizes the per-cell copy of the state: a fluid's 5 variables stay in registers. MASKED:
 // only one material's cells count (MaterialCells); false compiles the single-material kernel
 // without the levelset load.
@@ -30,13 +38,15 @@ Real max_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, c
   const Pack5 phi = cells.phi;
   const int comp = cells.component;
   const Real depth = cells.ghost_depth;
+  const IndexBox box = restrict_to(interior_box(int(u.extent(0)), shape), cells.patches);
   Real rate = 0;
   if (!(m.conduction || has_viscous_stress(m))) {
     // Two lambdas on purpose: this one captures only the small FluxModel and vectorises. A
     // shared per-cell helper struct for both measured 2x slower (perf/RESULTS.md).
     par_reduce(
-        "max_signal_rate", interior_box(int(u.extent(0)), shape),
+        "max_signal_rate", box,
         KOKKOS_LAMBDA(int p, int k, int j, int i, Real& r) {
+          if (skipped<MASKED>(phi, comp, depth, p, k, j, i)) return;
           Real q[NV];
           for (int v = 0; v < nvar; ++v) q[v] = u(p, v, k, j, i);
           const Primitive w = primitive_from_conserved<F, NV>(fm, q);
@@ -51,8 +61,9 @@ Real max_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, c
   }
   // With explicit diffusion: the cell's viscosity and conductivity add their rates.
   par_reduce(
-      "max_signal_rate", interior_box(int(u.extent(0)), shape),
+      "max_signal_rate", box,
       KOKKOS_LAMBDA(int p, int k, int j, int i, Real& r) {
+        if (skipped<MASKED>(phi, comp, depth, p, k, j, i)) return;
         Real q[NV];
         for (int v = 0; v < nvar; ++v) q[v] = u(p, v, k, j, i);
         const Primitive w = primitive_from_conserved<F, NV>(fm, q);

@@ -7,6 +7,7 @@
 // A cell with non-positive density, an imaginary sound speed or a non-finite value returns
 // rate = bad_state_rate, so the caller can stop and say where.
 #pragma once
+#include "core/patch_set.hpp"
 #include "core/patch_shape.hpp"
 #include "material/material.hpp"
 
@@ -18,10 +19,13 @@ constexpr Real bad_state_rate = 1e300;
 // phi(p, component, ...) >= 0) and its ghost band (phi >= -ghost_depth) count for the time
 // step; a ghost-band cell outside the EOS's domain is skipped, not reported (it is rebuilt
 // before the next stage), and cells deeper outside do not count. component < 0: every cell.
+// `patches`: the patches that can hold such a cell (the material's active patches); the others
+// are not visited.
 struct MaterialCells {
   Pack5 phi;
   int component = -1;
   Real ghost_depth = 0;
+  PatchSet patches;
 };
 
 // Largest signal rate (1/s) over this rank's interior cells (of one material's cells).

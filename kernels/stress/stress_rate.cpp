@@ -82,6 +82,9 @@ void launch_stress_rate(const MaterialModel& m, const PatchShape& shape, const P
         }
       const Real G = melted ? 0.0 : m.strength.G[b], relax = m.strength.inv_tau[b];
       for (int n = 0; n < n_stress; ++n) {
+        // Plane strain's zz is not a state: the stage's stress constraint overwrites it with
+        // -(xx + yy), so its rate is not needed (flux/transported_variables.hpp).
+        if (n_stress == 4 && n == 2) continue;
         // Component n = (a, c): xx, yy, zz, xy, xz, yz.
         const int a = n < 3 ? n : (n == 5 ? 1 : 0), c = n < 3 ? n : (n == 3 ? 1 : 2);
         Real rotation = 0;  // (S W - W S)_ac
@@ -140,6 +143,9 @@ void add_stress_rate(const MaterialModel& m, const PatchShape& shape, const Pack
     throw std::invalid_argument("add_stress_rate: this model's viscosity varies; give compute_cell_viscosity's field");
   if (m.vars.n_branches == 1 && m.vars.n_stress == 4 && shape.dim == 2)
     return launch_stress_rate<1, 4, 2>(m, shape, u, temperature, viscosity, dx, du, patches);
+  // Estane's Maxwell branches in 2D: fixed component count and dimension, run-time branches.
+  if (m.vars.n_stress == 4 && shape.dim == 2)
+    return launch_stress_rate<0, 4, 2>(m, shape, u, temperature, viscosity, dx, du, patches);
   launch_stress_rate<0, 0, 0>(m, shape, u, temperature, viscosity, dx, du, patches);
 }
 

@@ -37,6 +37,15 @@ void apply_stress_constraints(const MaterialModel& m, const PatchShape& shape, c
     });
     return;
   }
+  if (m.strength.kind != StrengthKind::elastic_plastic && v.n_stress == 4) {
+    // Maxwell branches in plane strain: the constraint only sets each branch's zz to
+    // -(xx + yy), so only those are read and written (Estane's 7 branches).
+    par_for("stress_constraints", box, KOKKOS_LAMBDA(int p, int k, int j, int i) {
+      for (int b = 0; b < v.n_branches; ++b)
+        u(p, v.stress(b, 2), k, j, i) = -(u(p, v.stress(b, 0), k, j, i) + u(p, v.stress(b, 1), k, j, i));
+    });
+    return;
+  }
   // Otherwise only the density and the branch stresses are read and written (the kernel was
   // a tenth of the HMX step with the whole state copied in and out: perf/RESULTS.md), and the
   // common layout (one branch, plane strain) has fixed loop counts so the cell loop vectorises.

@@ -137,12 +137,16 @@ void GhostFluidSolver::fill_ghosts() {
 }
 
 double GhostFluidSolver::stable_dt() {
+  // The active patches hold every cell that counts (phi >= -depth, inside their reach); the
+  // step selects the same ones again from the same levelsets.
+  select_active_patches();
   double dt = 1e300;
   for (int m = 0; m < count(); ++m) {
     MaterialCells cells;
     cells.phi = levelsets_.phi();
     cells.component = m;
     cells.ghost_depth = band_.depth;
+    cells.patches = solvers_[m]->active_patches();
     dt = std::min(dt, solvers_[m]->stable_dt(cells));
   }
   return dt;
