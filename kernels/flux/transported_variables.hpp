@@ -5,7 +5,7 @@
 // (stress/stress_update.hpp) overwrite it with -(xx + yy), and no flux, rate or constraint
 // reads it before that (the 2D momentum and energy fluxes use xx, yy, xy; the Jaumann rotation
 // of xx, yy, xy does not involve zz). Reconstructing it would cost 1 of HMX's 13 variables and
-// 6 of Estane's 29, and change nothing. The flux kernel writes zero for it.
+// 7 of the corner deck's Estane's 33 (7 branches), and change nothing. The flux kernel writes zero for it.
 #pragma once
 #include "core/var_layout.hpp"
 
