@@ -25,8 +25,12 @@
 //   initial condition), and up to 1.3 % in the Estane. An error of the method on tilted
 //   interfaces whose cause is not isolated yet (a candidate: probes interpolate over the
 //   corners inside their material only, which is first order where a probe's cell straddles
-//   the interface); asserted as a regression bound, 3 % of u_p, not as a property of the
-//   physics.
+//   the interface; not the ghost's deviator: one that follows the longitudinal wave, uniaxial
+//   strain along n, instead of putting the whole normal-stress change into the pressure, was
+//   tried and changed it by under 10 %); asserted as a regression bound, 3 % of u_p, not as a
+//   property of the physics.
+//   The same wave onto identical HMX (equal impedances, R = 0, T = 1) checks that a bonded
+//   solid-solid interface lets it pass.
 // Each case at 0 degrees (grid-aligned), 30 and 45 degrees. The stresses stay 1e-3 of G, so the
 // linear answers hold to that order (the Jaumann terms are quadratic in the strain).
 #include <gtest/gtest.h>
@@ -181,12 +185,57 @@ TEST_P(ObliqueInterface, FreeSurfaceReleasesTheShearTraction) {
   EXPECT_LT(std::fabs(front - c_s * box.t_end / box.dx), 1.5);
 }
 
+namespace {
+// A wave of u_p = 1 m/s in elastic HMX at normal incidence on a tilted interface with
+// `second` (material 1), run as described below; plateaus of sigma_nn and the largest |u_t|.
+struct NormalIncidence {
+  Range reflected, transmitted, tangential;
+  long steps = 0;
+};
+NormalIncidence wave_at_normal_incidence(double angle_deg, const MaterialModel& second, const std::vector<Real>& second_rest,
+                                         double second_speed) {
+  const ElasticHmx hmx;
+  ObliqueBox box;
+  box.angle_deg = angle_deg;
+  box.cells = 128;
+  double n[2], t[2];
+  frame(box.angle_deg, n, t);
+  box.materials = {{hmx.model, hmx.at_rest()}, {second, second_rest}};
+  box.initial = {hmx.at_rest(), second_rest};
+  box.behind = wave_along(hmx, 1, n, t);
+  box.behind_xi = -12 * box.dx;
+  const double after = 20 * box.dx / second_speed;
+  box.t_end = 12 * box.dx / hmx.c_L + after;
+  const ObliqueResult r = run_oblique_box(box);
+  const double reflected_front = hmx.c_L * after / box.dx, transmitted_front = 20;
+  NormalIncidence out;
+  out.steps = r.steps;
+  for (const auto& c : r.cells) {
+    if (std::fabs(c.eta) > 8 * box.dx) continue;
+    const double d = c.xi / box.dx;
+    if (d <= -5 && d >= -(reflected_front - 8)) {
+      EXPECT_EQ(c.material, 0);
+      out.reflected.add(c.sigma_nn);
+      out.tangential.add(c.u_t);
+    }
+    if (d >= 5 && d <= transmitted_front - 6) {
+      EXPECT_EQ(c.material, 1);
+      out.transmitted.add(c.sigma_nn);
+      out.tangential.add(c.u_t);
+    }
+  }
+  out.reflected.finish();
+  out.transmitted.finish();
+  return out;
+}
+}  // namespace
+
 // The wave starts 12 cells before the interface and runs until the transmitted wave is 20
-// cells into the Estane; plateaus (within 8 cells of the centre along the interface) 5 cells
-// clear of the interface and of the smeared fronts: reflected in HMX from 5 cells behind the
-// interface to 8 before the reflected front (42 cells back), transmitted from 5 to 14 cells in.
-// Where the starting wave front meets the box's sides (70 cells or more from the centre) the
-// disturbances have moved 54 cells at c_L by the end.
+// cells into the second material; plateaus (within 8 cells of the centre along the
+// interface) 5 cells clear of the interface and of the smeared fronts: reflected in HMX from
+// 5 cells behind the interface to 8 before the reflected front, transmitted from 5 to 14 cells
+// in. Where the starting wave front meets the box's sides (70 cells or more from the centre)
+// the disturbances have moved at most 54 cells at c_L by the end.
 TEST_P(ObliqueInterface, ElasticWaveAtNormalIncidenceMatchesTheAcousticCoefficients) {
   const ElasticHmx hmx;
   const EosParams estane = testing_helpers::us_up_eos(1190, 1750, 2.2, 1.0);  // SPEC §2.2
@@ -195,47 +244,39 @@ TEST_P(ObliqueInterface, ElasticWaveAtNormalIncidenceMatchesTheAcousticCoefficie
   const double zb = estane.rho0 * std::sqrt(eos_sound_speed_sq(estane, estane.rho0, binder_rest[cons::energy] / estane.rho0));
   const double up = 1, sigma_i = -hmx.Z * up;
   const double R = (zb - hmx.Z) / (hmx.Z + zb), T = 2 * zb / (hmx.Z + zb);
-  ObliqueBox box;
-  box.angle_deg = GetParam();
-  box.cells = 128;
-  double n[2], t[2];
-  frame(box.angle_deg, n, t);
-  box.materials = {{hmx.model, hmx.at_rest()}, {binder, binder_rest}};
-  box.initial = {hmx.at_rest(), binder_rest};
-  box.behind = wave_along(hmx, up, n, t);
-  box.behind_xi = -12 * box.dx;
-  const double after = 20 * box.dx / estane.c0;
-  box.t_end = 12 * box.dx / hmx.c_L + after;
-  const ObliqueResult r = run_oblique_box(box);
-  const double reflected_front = hmx.c_L * after / box.dx;
-  Range reflected, transmitted, tangential;
-  for (const auto& c : r.cells) {
-    if (std::fabs(c.eta) > 8 * box.dx) continue;
-    const double d = c.xi / box.dx;
-    if (d <= -5 && d >= -(reflected_front - 8)) {
-      ASSERT_EQ(c.material, 0);
-      reflected.add(c.sigma_nn);
-      tangential.add(c.u_t);
-    }
-    if (d >= 5 && d <= 14) {
-      ASSERT_EQ(c.material, 1);
-      transmitted.add(c.sigma_nn);
-      tangential.add(c.u_t);
-    }
-  }
-  reflected.finish();
-  transmitted.finish();
-  ASSERT_GT(reflected.n, 100);
-  ASSERT_GT(transmitted.n, 50);
+  const NormalIncidence r = wave_at_normal_incidence(GetParam(), binder, binder_rest, estane.c0);
+  ASSERT_GT(r.reflected.n, 100);
+  ASSERT_GT(r.transmitted.n, 50);
   std::printf("normal incidence at %.0f deg (%ld steps): R %.4f T %.4f; reflected %.4f (%.4f..%.4f) transmitted %.4f "
               "(%.4f..%.4f); |u_t| <= %.3e m/s\n",
-              box.angle_deg, r.steps, R, T, (reflected.mean - sigma_i) / sigma_i, (reflected.min - sigma_i) / sigma_i,
-              (reflected.max - sigma_i) / sigma_i, transmitted.mean / sigma_i, transmitted.min / sigma_i,
-              transmitted.max / sigma_i, tangential.largest_magnitude());
-  EXPECT_LT(std::fabs((reflected.mean - sigma_i) / (R * sigma_i) - 1), 0.01);
-  EXPECT_LT(std::fabs(transmitted.mean / (T * sigma_i) - 1), 0.01);
-  EXPECT_LT(tangential.largest_magnitude(), box.angle_deg == 0 ? 1e-9 : 0.03 * up);
+              GetParam(), r.steps, R, T, (r.reflected.mean - sigma_i) / sigma_i, (r.reflected.min - sigma_i) / sigma_i,
+              (r.reflected.max - sigma_i) / sigma_i, r.transmitted.mean / sigma_i, r.transmitted.min / sigma_i,
+              r.transmitted.max / sigma_i, r.tangential.largest_magnitude());
+  EXPECT_LT(std::fabs((r.reflected.mean - sigma_i) / (R * sigma_i) - 1), 0.01);
+  EXPECT_LT(std::fabs(r.transmitted.mean / (T * sigma_i) - 1), 0.01);
+  EXPECT_LT(r.tangential.largest_magnitude(), GetParam() == 0 ? 1e-9 : 0.03 * up);
+}
+
+// The same wave onto a second, identical elastic HMX (a bonded interface between equal
+// impedances): the exact solution ignores the interface, R = 0, T = 1, u_t = 0. R and T within
+// 1 %; u_t under the same bounds as above (the tilted interface's spurious shear: 1.2 % of u_p
+// at 30 degrees in the plateaus, 0.03 % at 45).
+TEST_P(ObliqueInterface, IdenticalSolidsLetTheWavePass) {
+  const ElasticHmx hmx;
+  const double up = 1, sigma_i = -hmx.Z * up;
+  const NormalIncidence r = wave_at_normal_incidence(GetParam(), hmx.model, hmx.at_rest(), hmx.c_L);
+  ASSERT_GT(r.reflected.n, 100);
+  ASSERT_GT(r.transmitted.n, 50);
+  std::printf("HMX onto HMX at %.0f deg (%ld steps): reflected %.5f (%.5f..%.5f) transmitted %.5f (%.5f..%.5f) of "
+              "sigma_i; |u_t| <= %.3e m/s\n",
+              GetParam(), r.steps, (r.reflected.mean - sigma_i) / sigma_i, (r.reflected.min - sigma_i) / sigma_i,
+              (r.reflected.max - sigma_i) / sigma_i, r.transmitted.mean / sigma_i, r.transmitted.min / sigma_i,
+              r.transmitted.max / sigma_i, r.tangential.largest_magnitude());
+  EXPECT_LT(std::fabs((r.reflected.mean - sigma_i) / sigma_i), 0.01);
+  EXPECT_LT(std::fabs(r.transmitted.mean / sigma_i - 1), 0.01);
+  EXPECT_LT(r.tangential.largest_magnitude(), GetParam() == 0 ? 1e-9 : 0.03 * up);
 }
 
 INSTANTIATE_TEST_SUITE_P(Angles, ObliqueInterface, ::testing::Values(0.0, 30.0, 45.0),
                          [](const auto& info) { return "Deg" + std::to_string(int(info.param)); });
+
