@@ -31,7 +31,7 @@
 //   property of the physics.
 //   The same wave onto identical HMX (equal impedances, R = 0, T = 1) checks that a bonded
 //   solid-solid interface lets it pass.
-// Each case at 0 degrees (grid-aligned), 30 and 45 degrees. The stresses stay 1e-3 of G, so the
+// Each case at 0 degrees (grid-aligned), 30 and 45 degrees (under ASan 30 only). The stresses stay 1e-3 of G, so the
 // linear answers hold to that order (the Jaumann terms are quadratic in the strain).
 #include <gtest/gtest.h>
 
@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "oblique_interface_box.hpp"
+#include "sanitizer_skip.hpp"
 
 using namespace pbxshock;
 using namespace testing_helpers;
@@ -83,6 +84,7 @@ std::vector<Real> wave_along(const ElasticHmx& hmx, double up, const double n[2]
 // traction rho c_s v, and the interface where it started (its levelsets' zero crossing along
 // the centre normal within 0.05 cell). The run lasts while a shear wave would cross 16 cells.
 TEST_P(ObliqueInterface, FrictionlessContactLetsTheSidesSlip) {
+  if (GetParam() != 30) PBX_SKIP_UNDER_ASAN("30 degrees covers the tilted paths");
   const ElasticHmx hmx;
   const double v = 10, c_s = std::sqrt(hmx.G / hmx.rho0);
   ObliqueBox box;
@@ -129,6 +131,7 @@ TEST_P(ObliqueInterface, FrictionlessContactLetsTheSidesSlip) {
 // runs 20 cells, so the disturbances from where the surface meets the box's sides (64 cells or
 // more from the centre, moving at c_L = 1.6 c_s) stay over 30 cells away.
 TEST_P(ObliqueInterface, FreeSurfaceReleasesTheShearTraction) {
+  if (GetParam() != 30) PBX_SKIP_UNDER_ASAN("30 degrees covers the tilted paths");
   const ElasticHmx hmx;
   const double tau = 20e6, c_s = std::sqrt(hmx.G / hmx.rho0), released = -tau / (hmx.rho0 * c_s);
   ObliqueBox box;
@@ -237,6 +240,7 @@ NormalIncidence wave_at_normal_incidence(double angle_deg, const MaterialModel& 
 // in. Where the starting wave front meets the box's sides (70 cells or more from the centre)
 // the disturbances have moved at most 54 cells at c_L by the end.
 TEST_P(ObliqueInterface, ElasticWaveAtNormalIncidenceMatchesTheAcousticCoefficients) {
+  if (GetParam() != 30) PBX_SKIP_UNDER_ASAN("30 degrees covers the tilted paths");
   const ElasticHmx hmx;
   const EosParams estane = testing_helpers::us_up_eos(1190, 1750, 2.2, 1.0);  // SPEC §2.2
   const MaterialModel binder = fluid_model(estane);
@@ -262,6 +266,7 @@ TEST_P(ObliqueInterface, ElasticWaveAtNormalIncidenceMatchesTheAcousticCoefficie
 // 1 %; u_t under the same bounds as above (the tilted interface's spurious shear: 1.2 % of u_p
 // at 30 degrees in the plateaus, 0.03 % at 45).
 TEST_P(ObliqueInterface, IdenticalSolidsLetTheWavePass) {
+  if (GetParam() != 30) PBX_SKIP_UNDER_ASAN("30 degrees covers the tilted paths");
   const ElasticHmx hmx;
   const double up = 1, sigma_i = -hmx.Z * up;
   const NormalIncidence r = wave_at_normal_incidence(GetParam(), hmx.model, hmx.at_rest(), hmx.c_L);
