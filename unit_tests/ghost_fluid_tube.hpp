@@ -285,4 +285,19 @@ inline MaterialModel fluid_model(const EosParams& eos) {
   return m;
 }
 
+// The acoustic case of an elastic wave of particle velocity up in elastic HMX onto Estane
+// without strength (SPEC §2.2's Us-Up EOS; its Maxwell branches would attenuate the wave,
+// which the coefficients do not describe, so Z_b = rho0 c0): the incident normal stress and
+// the reflection and transmission coefficients R = (Z_b - Z_a)/(Z_a + Z_b), T = 2 Z_b/(Z_a + Z_b).
+struct HmxOntoEstane {
+  ElasticHmx hmx;
+  EosParams estane = testing_helpers::us_up_eos(1190, 1750, 2.2, 1.0);
+  MaterialModel binder = fluid_model(estane);
+  std::vector<Real> binder_rest = at_rest(binder, estane.rho0, 0);
+  double zb = estane.rho0 * std::sqrt(eos_sound_speed_sq(estane, estane.rho0, binder_rest[cons::energy] / estane.rho0));
+  double up, sigma_i;
+  double R = (zb - hmx.Z) / (hmx.Z + zb), T = 2 * zb / (hmx.Z + zb);
+  explicit HmxOntoEstane(double particle_velocity) : up(particle_velocity), sigma_i(-hmx.Z * particle_velocity) {}
+};
+
 }  // namespace testing_helpers

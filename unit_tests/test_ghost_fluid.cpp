@@ -290,13 +290,12 @@ INSTANTIATE_TEST_SUITE_P(Pistons, PlanarBinderToHmx, ::testing::Values(Impedance
 // attenuate the wave, which the coefficients do not describe; Z_b = rho0 c0 then. The solid
 // side makes this the acoustic interface solve with Z_a = rho c_L (gfm/interface_riemann.hpp).
 TEST(GhostFluid, ElasticWaveAcrossHmxEstane) {
-  const ElasticHmx hmx;
-  const EosParams estane = testing_helpers::us_up_eos(1190, 1750, 2.2, 1.0);  // SPEC §2.2
-  const MaterialModel binder = fluid_model(estane);
-  const std::vector<Real> binder_rest = at_rest(binder, estane.rho0, 0);
-  const double zb = estane.rho0 * std::sqrt(eos_sound_speed_sq(estane, estane.rho0, binder_rest[cons::energy] / estane.rho0));
-  const double up = 1, sigma_i = -hmx.Z * up;
-  const double R = (zb - hmx.Z) / (hmx.Z + zb), T = 2 * zb / (hmx.Z + zb);
+  const HmxOntoEstane wave(1);
+  const ElasticHmx& hmx = wave.hmx;
+  const EosParams& estane = wave.estane;
+  const MaterialModel& binder = wave.binder;
+  const std::vector<Real>& binder_rest = wave.binder_rest;
+  const double zb = wave.zb, up = wave.up, sigma_i = wave.sigma_i, R = wave.R, T = wave.T;
   Tube tube = elastic_wave_tube(hmx, up);
   tube.materials.push_back({binder, binder_rest});
   const double arrival = (tube.split - tube.behind_x) / hmx.c_L, after = 0.15e-3 / estane.c0;

@@ -241,14 +241,9 @@ NormalIncidence wave_at_normal_incidence(double angle_deg, const MaterialModel& 
 // the disturbances have moved at most 54 cells at c_L by the end.
 TEST_P(ObliqueInterface, ElasticWaveAtNormalIncidenceMatchesTheAcousticCoefficients) {
   if (GetParam() != 30) PBX_SKIP_UNDER_ASAN("30 degrees covers the tilted paths");
-  const ElasticHmx hmx;
-  const EosParams estane = testing_helpers::us_up_eos(1190, 1750, 2.2, 1.0);  // SPEC §2.2
-  const MaterialModel binder = fluid_model(estane);
-  const std::vector<Real> binder_rest = at_rest(binder, estane.rho0, 0);
-  const double zb = estane.rho0 * std::sqrt(eos_sound_speed_sq(estane, estane.rho0, binder_rest[cons::energy] / estane.rho0));
-  const double up = 1, sigma_i = -hmx.Z * up;
-  const double R = (zb - hmx.Z) / (hmx.Z + zb), T = 2 * zb / (hmx.Z + zb);
-  const NormalIncidence r = wave_at_normal_incidence(GetParam(), binder, binder_rest, estane.c0);
+  const HmxOntoEstane wave(1);
+  const double up = wave.up, sigma_i = wave.sigma_i, R = wave.R, T = wave.T;
+  const NormalIncidence r = wave_at_normal_incidence(GetParam(), wave.binder, wave.binder_rest, wave.estane.c0);
   ASSERT_GT(r.reflected.n, 100);
   ASSERT_GT(r.transmitted.n, 50);
   std::printf("normal incidence at %.0f deg (%ld steps): R %.4f T %.4f; reflected %.4f (%.4f..%.4f) transmitted %.4f "
