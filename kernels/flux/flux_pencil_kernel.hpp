@@ -313,7 +313,7 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
         cell(n - 1, 0, k, j, i);
         const long lane_stride = LD == 0 ? 1 : long(du.stride(3));
         for (int b = 0; b < mat.vars.n_branches; ++b) {
-          Real* const out = &du(p, mat.vars.stress(b, 2), k, j, i);
+          Real* const out = &du(p, mat.vars.stress(b, stress_zz), k, j, i);
           for (int l = 0; l < LANES; ++l) out[l * lane_stride] = 0;
         }
       }

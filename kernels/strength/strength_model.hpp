@@ -72,6 +72,11 @@ KOKKOS_FORCEINLINE_FUNCTION int stress_component(int a, int b) {
   return lo == 0 ? (hi == 1 ? 3 : 4) : 5;
 }
 
+// Plane strain (2D and 1D: n = 4 components): the storage component zz, and the value the
+// stress constraint gives it, which keeps S traceless (stress/stress_update.hpp).
+constexpr int stress_zz = 2;
+KOKKOS_FORCEINLINE_FUNCTION Real plane_strain_zz(Real xx, Real yy) { return -(xx + yy); }
+
 // S:S of a symmetric deviator stored as above (n = 4 or 6 components).
 KOKKOS_INLINE_FUNCTION Real stress_contraction(const Real* S, int n) {
   Real ss = S[0] * S[0] + S[1] * S[1] + S[2] * S[2];

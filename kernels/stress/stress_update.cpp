@@ -42,7 +42,7 @@ void apply_stress_constraints(const MaterialModel& m, const PatchShape& shape, c
     // -(xx + yy), so only those are read and written (Estane's 7 branches).
     par_for("stress_constraints", box, KOKKOS_LAMBDA(int p, int k, int j, int i) {
       for (int b = 0; b < v.n_branches; ++b)
-        u(p, v.stress(b, 2), k, j, i) = -(u(p, v.stress(b, 0), k, j, i) + u(p, v.stress(b, 1), k, j, i));
+        u(p, v.stress(b, stress_zz), k, j, i) = plane_strain_zz(u(p, v.stress(b, 0), k, j, i), u(p, v.stress(b, 1), k, j, i));
     });
     return;
   }

@@ -24,7 +24,7 @@ KOKKOS_FORCEINLINE_FUNCTION void constrain_cell_stress(const MaterialModel& m, R
   for (int b = 0; b < n_branches; ++b) {
     Real* s = q + v.stress(b, 0);
     if (n_stress == 4) {
-      s[2] = -(s[0] + s[1]);
+      s[stress_zz] = plane_strain_zz(s[0], s[1]);
     } else {
       const Real third = (s[0] + s[1] + s[2]) / 3.0;
       for (int c = 0; c < 3; ++c) s[c] -= third;
