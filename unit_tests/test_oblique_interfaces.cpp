@@ -23,12 +23,8 @@
 //   30 degrees, 1.2 % at 45, in a band c_s (t - t_arrival) behind the interface (26 cells; it
 //   stays there when the wave starts 20 cells back instead of 12, so it is no start-up of the
 //   initial condition), and up to 1.3 % in the Estane. An error of the method on tilted
-//   interfaces whose cause is not isolated yet (a candidate: probes interpolate over the
-//   corners inside their material only, which is first order where a probe's cell straddles
-//   the interface; not the ghost's deviator: one that follows the longitudinal wave, uniaxial
-//   strain along n, instead of putting the whole normal-stress change into the pressure, was
-//   tried and changed it by under 10 %); asserted as a regression bound, 3 % of u_p, not as a
-//   property of the physics.
+//   interfaces whose cause is not isolated yet (docs/numerics.md lists what was ruled out);
+//   asserted as a regression bound, 3 % of u_p, not as a property of the physics.
 //   The same wave onto identical HMX (equal impedances, R = 0, T = 1) checks that a bonded
 //   solid-solid interface lets it pass.
 // Each case at 0 degrees (grid-aligned), 30 and 45 degrees (under ASan 30 only). The stresses stay 1e-3 of G, so the
