@@ -47,16 +47,16 @@ class ObliqueInterface : public ::testing::TestWithParam<double> {};
 
 // Extremes and mean of a quantity over the cells a selector picks.
 struct Range {
-  double min = 1e300, max = -1e300, mean = 0;
+  double min = 1e300, max = -1e300, sum = 0;
   int n = 0;
   void add(double v) {
     min = std::min(min, v);
     max = std::max(max, v);
-    mean += v;
+    sum += v;
     ++n;
   }
+  double mean() const { return n > 0 ? sum / n : 0; }
   double largest_magnitude() const { return std::max(std::fabs(min), std::fabs(max)); }
-  void finish() { mean = n > 0 ? mean / n : 0; }
 };
 
 // ElasticHmx::behind_wave (a wave along x) turned to run along n: velocity up n, and the
@@ -158,22 +158,19 @@ TEST_P(ObliqueInterface, FreeSurfaceReleasesTheShearTraction) {
       ahead_u.add(c.u_t);
     }
   }
-  behind_u.finish();
   ASSERT_GT(behind_u.n, 100);
   ASSERT_GT(ahead_shear.n, 100);
   double front = 0;  // the depth where the binned sigma_nt first reaches tau / 2, interpolated
   for (int b = 1; b < bins; ++b) {
-    profile[b].finish();
-    profile[b - 1].finish();
-    if (profile[b].n > 0 && profile[b - 1].n > 0 && profile[b - 1].mean < tau / 2 && profile[b].mean >= tau / 2) {
+    if (profile[b].n > 0 && profile[b - 1].n > 0 && profile[b - 1].mean() < tau / 2 && profile[b].mean() >= tau / 2) {
       const double d0 = b - 0.5, d1 = b + 0.5;  // bin centres
-      front = d0 + (d1 - d0) * (tau / 2 - profile[b - 1].mean) / (profile[b].mean - profile[b - 1].mean);
+      front = d0 + (d1 - d0) * (tau / 2 - profile[b - 1].mean()) / (profile[b].mean() - profile[b - 1].mean());
       break;
     }
   }
   std::printf("shear release at %.0f deg (%ld steps): behind u_t %.5f..%.5f (mean %.5f, exact %.5f) m/s, |sigma_nt| <= "
               "%.3e, |sigma_nn| <= %.3e Pa; ahead sigma_nt %.5e..%.5e (tau %.1e), |u_t| <= %.3e; front at %.2f cells (%.2f)\n",
-              box.angle_deg, r.steps, behind_u.min, behind_u.max, behind_u.mean, released,
+              box.angle_deg, r.steps, behind_u.min, behind_u.max, behind_u.mean(), released,
               behind_shear.largest_magnitude(), behind_normal.largest_magnitude(), ahead_shear.min, ahead_shear.max, tau,
               ahead_u.largest_magnitude(), front, c_s * box.t_end / box.dx);
   EXPECT_LT(std::max(std::fabs(behind_u.min - released), std::fabs(behind_u.max - released)), 0.01 * std::fabs(released));
@@ -223,8 +220,6 @@ NormalIncidence wave_at_normal_incidence(double angle_deg, const MaterialModel& 
       out.tangential.add(c.u_t);
     }
   }
-  out.reflected.finish();
-  out.transmitted.finish();
   return out;
 }
 }  // namespace
@@ -244,11 +239,11 @@ TEST_P(ObliqueInterface, ElasticWaveAtNormalIncidenceMatchesTheAcousticCoefficie
   ASSERT_GT(r.transmitted.n, 50);
   std::printf("normal incidence at %.0f deg (%ld steps): R %.4f T %.4f; reflected %.4f (%.4f..%.4f) transmitted %.4f "
               "(%.4f..%.4f); |u_t| <= %.3e m/s\n",
-              GetParam(), r.steps, R, T, (r.reflected.mean - sigma_i) / sigma_i, (r.reflected.min - sigma_i) / sigma_i,
-              (r.reflected.max - sigma_i) / sigma_i, r.transmitted.mean / sigma_i, r.transmitted.min / sigma_i,
+              GetParam(), r.steps, R, T, (r.reflected.mean() - sigma_i) / sigma_i, (r.reflected.min - sigma_i) / sigma_i,
+              (r.reflected.max - sigma_i) / sigma_i, r.transmitted.mean() / sigma_i, r.transmitted.min / sigma_i,
               r.transmitted.max / sigma_i, r.tangential.largest_magnitude());
-  EXPECT_LT(std::fabs((r.reflected.mean - sigma_i) / (R * sigma_i) - 1), 0.01);
-  EXPECT_LT(std::fabs(r.transmitted.mean / (T * sigma_i) - 1), 0.01);
+  EXPECT_LT(std::fabs((r.reflected.mean() - sigma_i) / (R * sigma_i) - 1), 0.01);
+  EXPECT_LT(std::fabs(r.transmitted.mean() / (T * sigma_i) - 1), 0.01);
   EXPECT_LT(r.tangential.largest_magnitude(), GetParam() == 0 ? 1e-9 : 0.03 * up);
 }
 
@@ -265,11 +260,11 @@ TEST_P(ObliqueInterface, IdenticalSolidsLetTheWavePass) {
   ASSERT_GT(r.transmitted.n, 50);
   std::printf("HMX onto HMX at %.0f deg (%ld steps): reflected %.5f (%.5f..%.5f) transmitted %.5f (%.5f..%.5f) of "
               "sigma_i; |u_t| <= %.3e m/s\n",
-              GetParam(), r.steps, (r.reflected.mean - sigma_i) / sigma_i, (r.reflected.min - sigma_i) / sigma_i,
-              (r.reflected.max - sigma_i) / sigma_i, r.transmitted.mean / sigma_i, r.transmitted.min / sigma_i,
+              GetParam(), r.steps, (r.reflected.mean() - sigma_i) / sigma_i, (r.reflected.min - sigma_i) / sigma_i,
+              (r.reflected.max - sigma_i) / sigma_i, r.transmitted.mean() / sigma_i, r.transmitted.min / sigma_i,
               r.transmitted.max / sigma_i, r.tangential.largest_magnitude());
-  EXPECT_LT(std::fabs((r.reflected.mean - sigma_i) / sigma_i), 0.01);
-  EXPECT_LT(std::fabs(r.transmitted.mean / sigma_i - 1), 0.01);
+  EXPECT_LT(std::fabs((r.reflected.mean() - sigma_i) / sigma_i), 0.01);
+  EXPECT_LT(std::fabs(r.transmitted.mean() / sigma_i - 1), 0.01);
   EXPECT_LT(r.tangential.largest_magnitude(), GetParam() == 0 ? 1e-9 : 0.03 * up);
 }
 
