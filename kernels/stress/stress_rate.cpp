@@ -84,7 +84,7 @@ void launch_stress_rate(const MaterialModel& m, const PatchShape& shape, const P
       for (int n = 0; n < n_stress; ++n) {
         // Plane strain's zz is not a state: the stage's stress constraint overwrites it with
         // -(xx + yy), so its rate is not needed (flux/transported_variables.hpp).
-        if (n_stress == 4 && n == 2) continue;
+        if (n_stress == 4 && n == stress_zz) continue;
         // Component n = (a, c): xx, yy, zz, xy, xz, yz.
         const int a = n < 3 ? n : (n == 5 ? 1 : 0), c = n < 3 ? n : (n == 3 ? 1 : 2);
         Real rotation = 0;  // (S W - W S)_ac
