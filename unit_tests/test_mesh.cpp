@@ -1,6 +1,7 @@
 // Quadtree and halo-plan unit tests, against counts and indices worked out by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "core/variables.hpp"
@@ -81,4 +82,63 @@ TEST(HaloPlan, EveryGhostCellOnceWithTheRightOps) {
     EXPECT_EQ(e(n, ghost_col::src_patch), 0);
     EXPECT_EQ(e(n, ghost_col::src_cell), dj * nx + (5 - di));
   }
+}
+
+TEST(HaloPlan, StencilLayersFillFirstAndAlone) {
+  // 2 x 2 periodic patches of 8 x 8 cells with the ghost-fluid method's 6 ghost layers: each
+  // patch has 20 x 20 - 8 x 8 = 336 ghost cells, 14 x 14 - 8 x 8 = 132 of them within 3 of
+  // the interior (the stencil layers; corners by the larger of the two distances).
+  MeshSpec m;
+  m.dim = 2;
+  m.cells = {16, 16, 1};
+  m.patch_cells = {8, 8, 1};
+  m.ghost_layers = 6;
+  BoundaryConditions bc;
+  for (int side = 0; side < 4; ++side) bc.kind[side] = BoundaryKind::periodic;
+  Mesh mesh(m, bc, 0, 1);
+  HaloPlan& plan = mesh.halo();
+  const PatchShape& s = mesh.shape();
+  ASSERT_EQ(plan.map.size(), 4 * 336);
+  ASSERT_EQ(plan.map.size(GhostLayers::stencil), 4 * 132);
+  ASSERT_EQ(plan.map.size(GhostLayers::all), plan.map.size());
+  const int nx = s.total(0);
+  auto layer_of = [&](int cell) {
+    const int i = cell % nx, j = cell / nx;
+    const int li = i < s.begin(0) ? s.begin(0) - i : i >= s.end(0) ? i - s.end(0) + 1 : 0;
+    const int lj = j < s.begin(1) ? s.begin(1) - j : j >= s.end(1) ? j - s.end(1) + 1 : 0;
+    return std::max(li, lj);
+  };
+  auto e = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plan.map.entries);
+  for (long n = 0; n < plan.map.size(); ++n) {
+    const int layer = layer_of(e(n, ghost_col::dst_cell));
+    if (n < plan.map.stencil_entries) EXPECT_LE(layer, 3) << "entry " << n;
+    else EXPECT_GT(layer, 3) << "entry " << n;
+  }
+  // A field of the global cell: a stencil fill writes exactly the stencil layers' ghosts (the
+  // others keep a marker), a full fill every ghost, each with its periodic source's value.
+  const int np = mesh.num_local();
+  Pack5 u("u", np, 1, 1, s.total(1), nx);
+  auto h = Kokkos::create_mirror_view(u);
+  auto value = [&](int p, int j, int i) {
+    const auto& loc = mesh.tree().node(mesh.local_gids()[p]).loc;
+    const int gx = (int(loc.lx[0]) * 8 + i - s.ng[0] + 16) % 16, gy = (int(loc.lx[1]) * 8 + j - s.ng[1] + 16) % 16;
+    return double(gx + 100 * gy);
+  };
+  const double marker = -1;
+  auto interior = [&](int j, int i) { return layer_of(j * nx + i) == 0; };
+  for (int p = 0; p < np; ++p)
+    for (int j = 0; j < s.total(1); ++j)
+      for (int i = 0; i < nx; ++i) h(p, 0, 0, j, i) = interior(j, i) ? value(p, j, i) : marker;
+  Kokkos::deep_copy(u, h);
+  exchange_halos(plan, u, GhostLayers::stencil);
+  Kokkos::deep_copy(h, u);
+  for (int p = 0; p < np; ++p)
+    for (int j = 0; j < s.total(1); ++j)
+      for (int i = 0; i < nx; ++i)
+        ASSERT_EQ(h(p, 0, 0, j, i), layer_of(j * nx + i) <= 3 ? value(p, j, i) : marker) << p << " " << j << " " << i;
+  exchange_halos(plan, u);
+  Kokkos::deep_copy(h, u);
+  for (int p = 0; p < np; ++p)
+    for (int j = 0; j < s.total(1); ++j)
+      for (int i = 0; i < nx; ++i) ASSERT_EQ(h(p, 0, 0, j, i), value(p, j, i)) << p << " " << j << " " << i;
 }

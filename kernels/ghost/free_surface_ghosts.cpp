@@ -7,13 +7,13 @@
 
 namespace pbxshock {
 
-void apply_free_surface_ghosts(const GhostMap& map, const FluxModel& material, const Pack5& u) {
+void apply_free_surface_ghosts(const GhostMap& map, const FluxModel& material, const Pack5& u, GhostLayers layers) {
   const IntView2 e = map.entries;
   const int nv = int(u.extent(1));
   const long ncell = long(u.extent(2)) * u.extent(3) * u.extent(4);
   Real* data = u.data();
   const FluxModel m = material;
-  par_for_1d("free_surface_ghosts", map.size(), KOKKOS_LAMBDA(const long n) {
+  par_for_1d("free_surface_ghosts", map.size(layers), KOKKOS_LAMBDA(const long n) {
     const int side = ((e(n, ghost_col::ops) & ghost_op::free_surface_mask) >> ghost_op::free_surface_shift) - 1;
     if (side < 0) return;
     const long dst = long(e(n, ghost_col::dst_patch)) * nv * ncell + e(n, ghost_col::dst_cell);

@@ -8,6 +8,8 @@
 
 namespace pbxshock {
 
-void apply_free_surface_ghosts(const GhostMap& map, const FluxModel& material, const Pack5& u);
+// layers: the layers the fill before it reached (a release is applied once to a fresh copy).
+void apply_free_surface_ghosts(const GhostMap& map, const FluxModel& material, const Pack5& u,
+                               GhostLayers layers = GhostLayers::all);
 
 }  // namespace pbxshock

@@ -6,7 +6,8 @@
 
 namespace pbxshock {
 
-void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& layout, const IntView1& only_patches) {
+void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& layout, const IntView1& only_patches,
+                 GhostLayers layers) {
   const IntView2 e = map.entries;
   const IntView1 receivers = only_patches;
   const bool every_patch = receivers.data() == nullptr;
@@ -77,8 +78,9 @@ void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& layout, c
   // The map lists entries patch by patch: the skipped patches' entries would sit in one
   // thread's static share (a material's far patches are contiguous runs of ids), so a filtered
   // fill hands out chunks dynamically (static: no time saved at all on the three-phase bench).
-  if (every_patch) par_for_1d("fill_ghosts", map.size(), fill_entry);
-  else par_for_1d_dynamic("fill_ghosts", map.size(), fill_entry);
+  // The stencil layers' entries are the map's first (ghost_map.hpp).
+  if (every_patch) par_for_1d("fill_ghosts", map.size(layers), fill_entry);
+  else par_for_1d_dynamic("fill_ghosts", map.size(layers), fill_entry);
 }
 
 void pack_halo_sends(const IntView2& send_entries, const Pack5& u, const RealView1& send_buffer) {

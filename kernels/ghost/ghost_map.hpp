@@ -4,6 +4,7 @@
 // one kernel (kernels/ghost/ghost_fill.cpp).
 #pragma once
 #include "core/var_layout.hpp"
+#include "core/variables.hpp"
 
 namespace pbxshock {
 
@@ -32,8 +33,17 @@ constexpr int dst_patch = 0, dst_cell = 1, src_patch = 2, src_cell = 3, ops = 4,
 // recv_buffer at slot src_cell (nvar consecutive values per slot).
 constexpr int remote_source = -1;
 
+// How deep a fill reaches: every ghost layer, or only the first `stencil_ghost_layers` (the
+// cells within that many of the interior in every direction: what a stage's kernels read; the
+// deeper layers of a ghost-fluid mesh serve only the extension's probes).
+enum class GhostLayers { all, stencil };
+constexpr int stencil_ghost_layers = eno3_ghosts;
+
 struct GhostMap {
-  IntView2 entries;          // (n, ghost_col::count); cells are flat (k, j, i) offsets
+  // (n, ghost_col::count); cells are flat (k, j, i) offsets. The entries of the stencil layers
+  // come first (patch by patch), then the deeper ones (patch by patch).
+  IntView2 entries;
+  long stencil_entries = 0;  // how many of the first entries lie in the stencil layers
   RealView1 side_velocity;   // (6): inflow normal velocity of each side's piston
   // (12): per side, the density and specific internal energy a piston pushes in; density 0
   // keeps the interior's (zero gradient).
@@ -42,12 +52,15 @@ struct GhostMap {
   // A reflecting wall negates the shear stresses with one index normal to it (xy, xz, yz).
   VarLayout vars;
   long size() const { return long(entries.extent(0)); }
+  long size(GhostLayers layers) const { return layers == GhostLayers::all ? size() : stencil_entries; }
 };
 
 // Fills every ghost cell of `u` (patch, var, k, j, i) from the map (after any receive).
 // vars: the pack's layout, whose shear stresses a wall flips. only_patches, when given: per
 // local patch, nonzero where its ghost cells are to be filled; the others are left as they are.
-void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& vars, const IntView1& only_patches = IntView1());
+// layers: GhostLayers::stencil leaves the deeper layers as they are.
+void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& vars, const IntView1& only_patches = IntView1(),
+                 GhostLayers layers = GhostLayers::all);
 
 // Copies the cells other ranks need into `send_buffer`: send_entries is (n, 2) with the local
 // source patch and flat cell; nvar consecutive values per entry.

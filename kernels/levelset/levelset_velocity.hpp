@@ -6,7 +6,8 @@
 
 namespace pbxshock {
 
-// velocity(p, d, ...) = u(p, momentum d, ...) / u(p, density, ...) for d < dim, every cell.
-void material_velocity(int dim, const Pack5& u, const Pack5& velocity);
+// velocity(p, d, ...) = u(p, momentum d, ...) / u(p, density, ...) for d < dim, in every
+// patch's interior cells (the advection reads a cell's own velocity only).
+void material_velocity(const PatchShape& shape, const Pack5& u, const Pack5& velocity);
 
 }  // namespace pbxshock

@@ -9,17 +9,18 @@
 
 namespace pbxshock {
 
-void exchange_halos(HaloPlan& plan, const Pack5& u) {
+void exchange_halos(HaloPlan& plan, const Pack5& u, GhostLayers layers) {
   // A pack narrower than the plan's layout has no stress slots of its own to flip.
   VarLayout vars = plan.map.vars;
   if (int(u.extent(1)) != vars.nvar) {
     vars = VarLayout();
     vars.nvar = int(u.extent(1));
   }
-  exchange_halos(plan, u, vars);
+  exchange_halos(plan, u, vars, IntView1(), layers);
 }
 
-void exchange_halos(HaloPlan& plan, const Pack5& u, const VarLayout& vars, const IntView1& only_patches) {
+void exchange_halos(HaloPlan& plan, const Pack5& u, const VarLayout& vars, const IntView1& only_patches,
+                    GhostLayers layers) {
   // The layout's stress slots are flipped at walls: it must be the pack's own.
   if (int(u.extent(1)) >= cons::count && vars.nvar != int(u.extent(1)))
     throw std::logic_error("exchange_halos: a pack of " + std::to_string(u.extent(1)) + " variables with a layout of " +
@@ -51,7 +52,7 @@ void exchange_halos(HaloPlan& plan, const Pack5& u, const VarLayout& vars, const
     MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
     Kokkos::deep_copy(plan.map.recv_buffer, recv_host);
   }
-  fill_ghosts(plan.map, u, vars, only_patches);
+  fill_ghosts(plan.map, u, vars, only_patches, layers);
 }
 
 }  // namespace pbxshock

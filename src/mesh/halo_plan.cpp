@@ -4,6 +4,7 @@
 // the same global order, so sender and receiver agree on message layouts without talking.
 #include "mesh/halo_plan.hpp"
 
+#include <algorithm>
 #include <functional>
 
 #include "core/error.hpp"
@@ -16,9 +17,21 @@ struct GhostSource {
   int src_gid;
   int src_cell;
   int ops;
+  int layer;  // ghost_layer of the destination cell
 };
 
 int flat_cell(const PatchShape& s, int k, int j, int i) { return (k * s.total(1) + j) * s.total(0) + i; }
+
+// How many layers out of the interior a ghost cell lies (1 beside it; the largest over the
+// directions, so a corner cell (2, 3) out is in layer 3).
+int ghost_layer(const PatchShape& s, const int idx[3]) {
+  int layer = 0;
+  for (int d = 0; d < 3; ++d) {
+    if (idx[d] < s.begin(d)) layer = std::max(layer, s.begin(d) - idx[d]);
+    if (idx[d] >= s.end(d)) layer = std::max(layer, idx[d] - s.end(d) + 1);
+  }
+  return layer;
+}
 
 // Calls f(dst_cell, source) for every ghost cell of patch gid, in a fixed order.
 void for_each_ghost(const Quadtree& tree, const PatchShape& s, const BoundaryConditions& bc, int gid,
@@ -64,7 +77,7 @@ void for_each_ghost(const Quadtree& tree, const PatchShape& s, const BoundaryCon
         }
         const int src = tree.find(src_loc);
         if (src < 0) throw RunError("halo plan: no patch holds the source of a ghost cell");
-        f(flat_cell(s, k, j, i), GhostSource{src, flat_cell(s, local[2], local[1], local[0]), ops});
+        f(flat_cell(s, k, j, i), GhostSource{src, flat_cell(s, local[2], local[1], local[0]), ops, ghost_layer(s, idx)});
       }
 }
 
@@ -80,6 +93,7 @@ HaloPlan build_halo_plan(const Quadtree& tree, const PatchShape& shape, const Bo
   }
   // Receives: this rank's ghost cells, grouped by the rank that owns their source.
   std::vector<std::array<int, ghost_col::count>> entries;
+  std::vector<bool> in_stencil;  // per entry: within stencil_ghost_layers of the interior
   std::map<int, std::vector<size_t>> remote_entries;  // source rank -> entry indices
   for (int gid : tree.owned_by(rank))
     for_each_ghost(tree, shape, bc, gid, [&](int dst_cell, const GhostSource& g) {
@@ -92,12 +106,25 @@ HaloPlan build_halo_plan(const Quadtree& tree, const PatchShape& shape, const Bo
         remote_entries[owner].push_back(entries.size());
       }
       entries.push_back(e);
+      in_stencil.push_back(g.layer <= stencil_ghost_layers);
     });
   HaloPlan plan;
   long slot = 0;
   for (auto& [peer, list] : remote_entries) {
     plan.recvs.push_back(HaloPeer{peer, slot, long(list.size())});
     for (size_t e : list) entries[e][ghost_col::src_cell] = int(slot++);
+  }
+  // The stencil layers' entries first, so a shallow fill runs over a prefix of the map (each
+  // entry writes its own cell, so the order changes no value). Receive slots are already set:
+  // the messages still carry every layer.
+  {
+    std::vector<std::array<int, ghost_col::count>> ordered;
+    ordered.reserve(entries.size());
+    for (int pass = 0; pass < 2; ++pass)
+      for (size_t n = 0; n < entries.size(); ++n)
+        if (in_stencil[n] == (pass == 0)) ordered.push_back(entries[n]);
+    plan.map.stencil_entries = long(std::count(in_stencil.begin(), in_stencil.end(), true));
+    entries.swap(ordered);
   }
   // Sends: the cells of ours that other ranks' ghosts read, in their receive order.
   std::vector<std::array<int, 2>> sends;

@@ -9,12 +9,14 @@ HaloPlan build_halo_plan(const Quadtree& tree, const PatchShape& shape, const Bo
 
 // Fills all ghost cells of `u`: packs and exchanges off-rank cells over MPI, then runs the
 // one ghost-fill kernel for on-rank copies, received cells and physical boundaries.
-void exchange_halos(HaloPlan& plan, const Pack5& u);
+void exchange_halos(HaloPlan& plan, const Pack5& u, GhostLayers layers = GhostLayers::all);
 // The same for a pack in its own layout `vars` (one material among several): its stress
 // components are the ones a wall flips. The plan's buffers must hold vars.nvar values per cell.
 // only_patches, when given (per local patch, nonzero to fill): the ghost cells of the other
 // patches are left as they are (a material's far patches, which no update reads); every rank
-// still sends all it owes.
-void exchange_halos(HaloPlan& plan, const Pack5& u, const VarLayout& vars, const IntView1& only_patches = IntView1());
+// still sends all it owes. layers: GhostLayers::stencil fills only the layers a stage's
+// kernels read (the messages still carry every layer).
+void exchange_halos(HaloPlan& plan, const Pack5& u, const VarLayout& vars, const IntView1& only_patches = IntView1(),
+                    GhostLayers layers = GhostLayers::all);
 
 }  // namespace pbxshock

@@ -135,12 +135,15 @@ void GhostFluidSolver::fill_ghosts() {
   // the far state without probing), and a patch that turns active holds no cell of the band
   // yet (the selection's reach has two cells to spare), so its stale halos feed only cells the
   // next extension overwrites.
+  // The first exchange fills every layer (the extension's probes read up to gfm_ghost_layers
+  // out); the second only the stencil layers the stage reads: the deeper ones are read by the
+  // next extension's probes alone, after the next first exchange.
   const bool every_patch = !ghosts_current_;
   levelsets_.fill_ghosts();
   for (auto& solver : solvers_) solver->fill_ghosts(solver->conserved(), every_patch);
   for (int m = 0; m < count(); ++m)
     extend_ghost_states(mesh_.shape(), mesh_.dx(), levelsets_.phi(), device_, m, band_, laws_);
-  for (auto& solver : solvers_) solver->fill_ghosts(solver->conserved(), every_patch);
+  for (auto& solver : solvers_) solver->fill_ghosts(solver->conserved(), every_patch, GhostLayers::stencil);
   ghosts_current_ = true;
 }
 
@@ -207,7 +210,7 @@ void GhostFluidSolver::step(double dt) {
     // The ghosts of the last step's end are still current unless chemistry changed the state.
     if (stage > 0 || reacts || !ghosts_current_) fill_ghosts();
     for (int m = 0; m < count(); ++m) {
-      material_velocity(mesh_.shape().dim, conserved(m), velocity_);
+      material_velocity(mesh_.shape(), conserved(m), velocity_);
       levelsets_.stage_rate(m, velocity_);
     }
     for (auto& solver : solvers_) solver->stage(stage, dt);

@@ -91,7 +91,7 @@ void HydroSolver::set_piston_inflow(const std::array<double, 6>& density, const 
   inflow_rate_ = piston_inflow_rate(density, energy);
 }
 
-void HydroSolver::fill_ghosts(const Pack5& u, bool every_patch) {
+void HydroSolver::fill_ghosts(const Pack5& u, bool every_patch, GhostLayers layers) {
   // A material among several pushes its own inflow state: the plan's is swapped in for this
   // exchange (the plan is shared by every material's pack) and put back after.
   HaloPlan& plan = mesh_.halo();
@@ -99,9 +99,10 @@ void HydroSolver::fill_ghosts(const Pack5& u, bool every_patch) {
   if (own_inflow_.data()) plan.map.side_inflow = own_inflow_;
   // Only the active patches' ghosts: no kernel reads the others' (their cells are all beyond
   // the material's ghost band, where nothing is computed from neighbours).
-  exchange_halos(plan, u, material_.vars, every_patch || active_.all() ? IntView1() : active_.flags);
+  exchange_halos(plan, u, material_.vars, every_patch || active_.all() ? IntView1() : active_.flags, layers);
   plan.map.side_inflow = mesh_inflow;
-  if (mesh_.boundaries().any(BoundaryKind::free_surface)) apply_free_surface_ghosts(mesh_.halo().map, flux_model(material_), u);
+  if (mesh_.boundaries().any(BoundaryKind::free_surface))
+    apply_free_surface_ghosts(mesh_.halo().map, flux_model(material_), u, layers);
 }
 
 double HydroSolver::stable_dt(const MaterialCells& cells) {

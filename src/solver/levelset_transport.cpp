@@ -30,7 +30,7 @@ LevelsetTransport::LevelsetTransport(Mesh& mesh, int count, const LevelsetSettin
   band_ = settings.band_cells * h_;
 }
 
-void LevelsetTransport::fill_ghosts() { exchange_halos(mesh_.halo(), phi_); }
+void LevelsetTransport::fill_ghosts(GhostLayers layers) { exchange_halos(mesh_.halo(), phi_, layers); }
 
 void LevelsetTransport::fill(int component, const DeviceShape& shape) {
   fill_signed_distance(shape, mesh_.shape(), x0_, mesh_.dx(), phi_, component);
@@ -68,7 +68,8 @@ void LevelsetTransport::reinitialize_components(int first, int last) {
   const Real dtau = settings_.reinit_cfl * h_;
   for (int it = 0; it < settings_.reinit_iterations; ++it)
     for (int stage = 0; stage < 3; ++stage) {
-      if (stage > 0) fill_ghosts();
+      // The rate reads 3 ghost layers; the last fill below refills them all.
+      if (stage > 0) fill_ghosts(GhostLayers::stencil);
       for (int c = first; c < last; ++c)
         reinitialization_rate(mesh_.shape(), mesh_.dx(), distance0_, phi_, c, band_, rate_, patches);
       if (stage == 0) rk3_first_stage(dtau, phi_, rate_, start_, patches);

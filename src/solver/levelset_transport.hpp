@@ -33,7 +33,7 @@ class LevelsetTransport {
   // pseudo-stage for all of them: a quarter less work than one after another, for two).
   void reinitialize(int component);
   void reinitialize_all();
-  void fill_ghosts();
+  void fill_ghosts(GhostLayers layers = GhostLayers::all);
   // Transport in the stages of a flow solver's TVD-RK3 step, every levelset with its own
   // material's velocity of that stage: stage_rate for each component (ghosts filled), then
   // stage_combine. end_step holds every component to the band and fills the ghosts.
