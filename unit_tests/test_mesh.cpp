@@ -136,6 +136,17 @@ TEST(HaloPlan, StencilLayersFillFirstAndAlone) {
     for (int j = 0; j < s.total(1); ++j)
       for (int i = 0; i < nx; ++i)
         ASSERT_EQ(h(p, 0, 0, j, i), layer_of(j * nx + i) <= 3 ? value(p, j, i) : marker) << p << " " << j << " " << i;
+  // Every layer, but the deeper ones on patch 2 only (the ghost-fluid solver's patches that
+  // hold a ghost band): the other patches' deeper layers keep their marker.
+  const VarLayout one_value = [] { VarLayout v; v.nvar = 1; return v; }();
+  IntView1 deep("deep_patches", np);
+  Kokkos::deep_copy(Kokkos::subview(deep, 2), 1);
+  exchange_halos(plan, u, one_value, IntView1(), GhostLayers::all, deep);
+  Kokkos::deep_copy(h, u);
+  for (int p = 0; p < np; ++p)
+    for (int j = 0; j < s.total(1); ++j)
+      for (int i = 0; i < nx; ++i)
+        ASSERT_EQ(h(p, 0, 0, j, i), p == 2 || layer_of(j * nx + i) <= 3 ? value(p, j, i) : marker) << p << " " << j << " " << i;
   exchange_halos(plan, u);
   Kokkos::deep_copy(h, u);
   for (int p = 0; p < np; ++p)

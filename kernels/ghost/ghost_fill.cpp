@@ -7,10 +7,12 @@
 namespace pbxshock {
 
 void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& layout, const IntView1& only_patches,
-                 GhostLayers layers) {
+                 GhostLayers layers, const IntView1& deep_patches) {
   const IntView2 e = map.entries;
-  const IntView1 receivers = only_patches;
-  const bool every_patch = receivers.data() == nullptr;
+  const IntView1 receivers = only_patches, deep_receivers = deep_patches;
+  const bool every_patch = receivers.data() == nullptr && deep_receivers.data() == nullptr;
+  const bool any_receiver = receivers.data() == nullptr, any_deep = deep_receivers.data() == nullptr;
+  const long stencil_entries = map.stencil_entries;
   const RealView1 side_velocity = map.side_velocity, side_inflow = map.side_inflow;
   const int nv = int(u.extent(1));
   const long ncell = long(u.extent(2)) * u.extent(3) * u.extent(4);
@@ -21,7 +23,11 @@ void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& layout, c
   const bool state_ops = nv >= cons::count;
   Real* data = u.data();
   auto fill_entry = KOKKOS_LAMBDA(const long n) {
-    if (!every_patch && !receivers(e(n, ghost_col::dst_patch))) return;
+    if (!every_patch) {
+      const int patch = e(n, ghost_col::dst_patch);
+      if (!any_receiver && !receivers(patch)) return;
+      if (n >= stencil_entries && !any_deep && !deep_receivers(patch)) return;
+    }
     const long dst = long(e(n, ghost_col::dst_patch)) * nv * ncell + e(n, ghost_col::dst_cell);
     const int src_patch = e(n, ghost_col::src_patch);
     const int ops = e(n, ghost_col::ops);

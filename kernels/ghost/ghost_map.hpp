@@ -58,9 +58,11 @@ struct GhostMap {
 // Fills every ghost cell of `u` (patch, var, k, j, i) from the map (after any receive).
 // vars: the pack's layout, whose shear stresses a wall flips. only_patches, when given: per
 // local patch, nonzero where its ghost cells are to be filled; the others are left as they are.
-// layers: GhostLayers::stencil leaves the deeper layers as they are.
+// layers: GhostLayers::stencil leaves the deeper layers as they are. deep_patches, when given
+// (per local patch, nonzero to fill): the layers beyond the stencil are filled only there
+// (and only where only_patches allows).
 void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& vars, const IntView1& only_patches = IntView1(),
-                 GhostLayers layers = GhostLayers::all);
+                 GhostLayers layers = GhostLayers::all, const IntView1& deep_patches = IntView1());
 
 // Copies the cells other ranks need into `send_buffer`: send_entries is (n, 2) with the local
 // source patch and flat cell; nvar consecutive values per entry.

@@ -28,6 +28,21 @@ void mark_patches_near_material(const PatchShape& shape, const Pack5& phi, int m
       KOKKOS_LAMBDA(int p, int k, int j, int i) { return phi(p, m, k, j, i) >= -reach; }, near);
 }
 
+void mark_patches_near_interfaces(const PatchShape& shape, const Pack5& phi, Real outside, Real inside,
+                                  const IntView1& near) {
+  const int count = int(phi.extent(1));
+  mark_patches_where(
+      "mark_patches_near_interfaces", interior_box(int(phi.extent(0)), shape),
+      KOKKOS_LAMBDA(int p, int k, int j, int i) {
+        for (int c = 0; c < count; ++c) {
+          const Real v = phi(p, c, k, j, i);
+          if (v >= -outside && v <= inside) return true;
+        }
+        return false;
+      },
+      near);
+}
+
 void mark_patches_near_contour(const PatchShape& shape, const Pack5& phi, Real band, const IntView1& near) {
   const int count = int(phi.extent(1));
   const IndexBox all{int(phi.extent(0)), 0, shape.total(2), 0, shape.total(1), 0, shape.total(0), IntView1()};

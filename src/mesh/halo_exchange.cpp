@@ -20,7 +20,7 @@ void exchange_halos(HaloPlan& plan, const Pack5& u, GhostLayers layers) {
 }
 
 void exchange_halos(HaloPlan& plan, const Pack5& u, const VarLayout& vars, const IntView1& only_patches,
-                    GhostLayers layers) {
+                    GhostLayers layers, const IntView1& deep_patches) {
   // The layout's stress slots are flipped at walls: it must be the pack's own.
   if (int(u.extent(1)) >= cons::count && vars.nvar != int(u.extent(1)))
     throw std::logic_error("exchange_halos: a pack of " + std::to_string(u.extent(1)) + " variables with a layout of " +
@@ -52,7 +52,7 @@ void exchange_halos(HaloPlan& plan, const Pack5& u, const VarLayout& vars, const
     MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
     Kokkos::deep_copy(plan.map.recv_buffer, recv_host);
   }
-  fill_ghosts(plan.map, u, vars, only_patches, layers);
+  fill_ghosts(plan.map, u, vars, only_patches, layers, deep_patches);
 }
 
 }  // namespace pbxshock

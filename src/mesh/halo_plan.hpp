@@ -15,8 +15,9 @@ void exchange_halos(HaloPlan& plan, const Pack5& u, GhostLayers layers = GhostLa
 // only_patches, when given (per local patch, nonzero to fill): the ghost cells of the other
 // patches are left as they are (a material's far patches, which no update reads); every rank
 // still sends all it owes. layers: GhostLayers::stencil fills only the layers a stage's
-// kernels read (the messages still carry every layer).
+// kernels read (the messages still carry every layer). deep_patches, when given: the layers
+// beyond those only on its patches (fill_ghosts, ghost/ghost_map.hpp).
 void exchange_halos(HaloPlan& plan, const Pack5& u, const VarLayout& vars, const IntView1& only_patches = IntView1(),
-                    GhostLayers layers = GhostLayers::all);
+                    GhostLayers layers = GhostLayers::all, const IntView1& deep_patches = IntView1());
 
 }  // namespace pbxshock

@@ -81,6 +81,7 @@ GhostFluidSolver::GhostFluidSolver(Mesh& mesh, const std::vector<GhostFluidMater
     throw std::invalid_argument("GhostFluidSolver: the levelset band must reach past the ghost band and its probes (" +
                                 std::to_string((band_.depth + band_.probe_distance) / h) + " cells)");
   velocity_ = Pack5("gfm_levelset_velocity", mesh.num_local(), s.dim, s.total(2), s.total(1), s.total(0));
+  interface_patches_ = IntView1("gfm_patch_near_interfaces", mesh.num_local());
   for (int m = 0; m < nmat; ++m) {
     near_.push_back(IntView1("gfm_patch_near_material", mesh.num_local()));
     active_ids_.push_back(IntView1("gfm_active_patches", mesh.num_local()));
@@ -135,12 +136,14 @@ void GhostFluidSolver::fill_ghosts() {
   // the far state without probing), and a patch that turns active holds no cell of the band
   // yet (the selection's reach has two cells to spare), so its stale halos feed only cells the
   // next extension overwrites.
-  // The first exchange fills every layer (the extension's probes read up to gfm_ghost_layers
-  // out); the second only the stencil layers the stage reads: the deeper ones are read by the
-  // next extension's probes alone, after the next first exchange.
+  // The first exchange fills every layer where the extension's probes read them (up to
+  // gfm_ghost_layers out, from the patches that hold a ghost band: interface_patches_) and the
+  // stencil layers elsewhere; the second only the stencil layers the stage reads. The deeper
+  // ones are read by the next extension's probes alone, after the next first exchange.
   const bool every_patch = !ghosts_current_;
+  const IntView1 deep = settings_.skip_far_patches ? interface_patches_ : IntView1();
   levelsets_.fill_ghosts();
-  for (auto& solver : solvers_) solver->fill_ghosts(solver->conserved(), every_patch);
+  for (auto& solver : solvers_) solver->fill_ghosts(solver->conserved(), every_patch, GhostLayers::all, deep);
   for (int m = 0; m < count(); ++m)
     extend_ghost_states(mesh_.shape(), mesh_.dx(), levelsets_.phi(), device_, m, band_, laws_);
   for (auto& solver : solvers_) solver->fill_ghosts(solver->conserved(), every_patch, GhostLayers::stencil);
@@ -191,6 +194,10 @@ void GhostFluidSolver::select_active_patches() {
     mark_patches_near_material(mesh_.shape(), levelsets_.phi(), m, reach, near_[m]);
     solvers_[m]->set_active_patches(patch_set_from_flags(near_[m], active_ids_[m]));
   }
+  // A ghost cell that probes (-depth <= phi_m < 0 at a fill) lay within two cells of that at
+  // the step's start, for the same reasons; its probes read up to gfm_ghost_layers out, so only
+  // its patch needs the deeper ghost layers.
+  mark_patches_near_interfaces(mesh_.shape(), levelsets_.phi(), reach, 2 * spacing_, interface_patches_);
 }
 
 int GhostFluidSolver::active_patch_count(int m) const {

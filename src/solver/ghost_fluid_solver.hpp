@@ -111,6 +111,7 @@ class GhostFluidSolver {
   Pack5 velocity_;  // one material's velocity at a time, for its levelset
   std::vector<IntView1> active_ids_;  // per material: its active patches' ids (device)
   std::vector<IntView1> near_;        // per material: per patch, whether it reaches it (its set's flags)
+  IntView1 interface_patches_;        // per patch, whether it may hold a ghost band this step
   long steps_ = 0;
   // Whether the ghost bands match the state: true after fill_ghosts, which a caller that
   // writes the state must call before the next step.

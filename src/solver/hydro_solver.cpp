@@ -91,7 +91,7 @@ void HydroSolver::set_piston_inflow(const std::array<double, 6>& density, const 
   inflow_rate_ = piston_inflow_rate(density, energy);
 }
 
-void HydroSolver::fill_ghosts(const Pack5& u, bool every_patch, GhostLayers layers) {
+void HydroSolver::fill_ghosts(const Pack5& u, bool every_patch, GhostLayers layers, const IntView1& deep_patches) {
   // A material among several pushes its own inflow state: the plan's is swapped in for this
   // exchange (the plan is shared by every material's pack) and put back after.
   HaloPlan& plan = mesh_.halo();
@@ -99,7 +99,8 @@ void HydroSolver::fill_ghosts(const Pack5& u, bool every_patch, GhostLayers laye
   if (own_inflow_.data()) plan.map.side_inflow = own_inflow_;
   // Only the active patches' ghosts: no kernel reads the others' (their cells are all beyond
   // the material's ghost band, where nothing is computed from neighbours).
-  exchange_halos(plan, u, material_.vars, every_patch || active_.all() ? IntView1() : active_.flags, layers);
+  exchange_halos(plan, u, material_.vars, every_patch || active_.all() ? IntView1() : active_.flags, layers,
+                 every_patch ? IntView1() : deep_patches);
   plan.map.side_inflow = mesh_inflow;
   if (mesh_.boundaries().any(BoundaryKind::free_surface))
     apply_free_surface_ghosts(mesh_.halo().map, flux_model(material_), u, layers);

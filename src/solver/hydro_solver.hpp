@@ -39,8 +39,10 @@ class HydroSolver {
   const MaterialModel& material() const { return material_; }
   Mesh& mesh() { return mesh_; }
   // Fills u's ghost cells: on the active patches only, unless every_patch (the first fill of a
-  // run, when no patch's ghosts hold a state yet); only the stencil layers when `layers` says so.
-  void fill_ghosts(const Pack5& u, bool every_patch = false, GhostLayers layers = GhostLayers::all);
+  // run, when no patch's ghosts hold a state yet); only the stencil layers when `layers` says so,
+  // and the deeper ones only on deep_patches when it is given (ghost/ghost_map.hpp).
+  void fill_ghosts(const Pack5& u, bool every_patch = false, GhostLayers layers = GhostLayers::all,
+                   const IntView1& deep_patches = IntView1());
   // The Rankine-Hugoniot state (density, specific internal energy) this material's pack takes
   // at each piston side, in place of the mesh's (several materials: the piston's material has
   // the mesh's, every other one zero gradient: density 0).
