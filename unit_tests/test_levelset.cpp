@@ -158,11 +158,14 @@ struct ReinitResult {
   double moved, off_distance, grad_error;  // in dx, dx, and 1
 };
 
-ReinitResult reinitialize_distorted_circle(double distortion_floor, double distortion_slope) {
+// patch: the patches' cells per side; global, when given, receives phi after it on the whole
+// grid (index gy * 64 + gx).
+ReinitResult reinitialize_distorted_circle(double distortion_floor, double distortion_slope, int patch = 16,
+                                           std::vector<double>* global = nullptr) {
   // A circle of radius 0.3 in [0, 1]^2, times the positive factor floor + slope |x - (0.3, 0.4)|^2
   // (Russo & Smereka's test, scaled), reinitialized.
   const int cells = 64;
-  Mesh mesh = square_mesh(cells, 16, 1.0);
+  Mesh mesh = square_mesh(cells, patch, 1.0);
   LevelsetSettings settings;
   settings.reinit_iterations = 40;
   LevelsetTransport ls(mesh, 1, settings);
@@ -188,6 +191,17 @@ ReinitResult reinitialize_distorted_circle(double distortion_floor, double disto
   Kokkos::deep_copy(before, ls.phi());
   ls.reinitialize(0);
   Kokkos::deep_copy(h, ls.phi());
+  if (global) {
+    global->assign(cells * cells, 0.0);
+    for (int p = 0; p < np; ++p)
+      for (int j = s.begin(1); j < s.end(1); ++j)
+        for (int i = s.begin(0); i < s.end(0); ++i) {
+          double x, y;
+          centre_of(p, j, i, x, y);
+          const int gx = int(x / dx), gy = int(y / dx);
+          (*global)[gy * cells + gx] = h(p, 0, 0, j, i);
+        }
+  }
   // The contour's crossings of the grid lines between x-neighbours and y-neighbours, by linear
   // interpolation, before and after: how far reinitialization moved it. Also, in every cell
   // beside it, phi against the exact signed distance R - r.
@@ -232,13 +246,28 @@ TEST(Levelset, ReinitializationHoldsTheContour) {
   // A distance function already: reinitialization must leave it nearly alone.
   const ReinitResult exact = reinitialize_distorted_circle(1, 0);
   EXPECT_LT(exact.moved, 0.05);          // the bound (measured 0.0003 dx)
-  EXPECT_LT(exact.grad_error, 0.01);     // measured 0.0028
+  EXPECT_LT(exact.grad_error, 0.01);     // measured 0.0024
   // Distorted by a factor 0.5 to 1.6 near the contour (|grad phi0| likewise), as transport
   // distorts a levelset between reinitializations.
   const ReinitResult mild = reinitialize_distorted_circle(0.5, 4);
   EXPECT_LT(mild.moved, 0.05);           // the bound (measured 0.020 dx)
   EXPECT_LT(mild.off_distance, 0.1);     // measured 0.049 dx: D = phi0 / |grad phi0| is first order
-  // |grad phi| - 1 reaches 0.16 (measured) next to the contour cells, whose D values carry
+  // |grad phi| - 1 reaches 0.17 (measured) next to the contour cells, whose D values carry
   // that first-order error; the bound is a regression bound.
   EXPECT_LT(mild.grad_error, 0.25);
+}
+
+TEST(Levelset, ReinitializationDoesNotDependOnThePatches) {
+  // The same distorted levelset on 4 x 4 patches of 16 cells and 2 x 2 of 32: every cell's
+  // pseudo-time update reads its neighbours' current values whether they lie in its patch or
+  // in a halo, so the two agree bit for bit. (Before 2026-12-20 the first stage of each
+  // iteration after the first read halos left from the last stage's combination, and the two
+  // differed by up to 0.025, 1.6 dx, in this test.)
+  std::vector<double> small, large;
+  reinitialize_distorted_circle(0.5, 4, 16, &small);
+  reinitialize_distorted_circle(0.5, 4, 32, &large);
+  ASSERT_EQ(small.size(), large.size());
+  double most = 0;
+  for (size_t n = 0; n < small.size(); ++n) most = std::max(most, std::fabs(small[n] - large[n]));
+  EXPECT_EQ(most, 0.0) << "phi differs by up to " << most << " m between the patch layouts";
 }

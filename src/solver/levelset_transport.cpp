@@ -68,8 +68,10 @@ void LevelsetTransport::reinitialize_components(int first, int last) {
   const Real dtau = settings_.reinit_cfl * h_;
   for (int it = 0; it < settings_.reinit_iterations; ++it)
     for (int stage = 0; stage < 3; ++stage) {
-      // The rate reads 3 ghost layers; the last fill below refills them all.
-      if (stage > 0) fill_ghosts(GhostLayers::stencil);
+      // The rate reads 3 ghost layers, current at every stage (the combination streams over the
+      // halos too, so without a fill they would hold a blend of two stages' values, and the
+      // result would depend on where the patch boundaries lie); the last fill refills them all.
+      if (stage > 0 || it > 0) fill_ghosts(GhostLayers::stencil);
       for (int c = first; c < last; ++c)
         reinitialization_rate(mesh_.shape(), mesh_.dx(), distance0_, phi_, c, band_, rate_, patches);
       if (stage == 0) rk3_first_stage(dtau, phi_, rate_, start_, patches);
