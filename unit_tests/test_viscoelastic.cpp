@@ -3,7 +3,8 @@
 //    response of the series, S_xy(t) = sum_i G_i gdot tau_i (1 - exp(-t_r/tau_i)) exp(-(t - t_r)/tau_i)
 //    (the step response G(t) gamma convolved with the ramp), branch by branch;
 //  - the lumped model matches the full one on a shock run (inputs/verification/maxwell_shock.xml):
-//    mean difference below 1e-3 and max below 1e-2 of the jump across the shock;
+//    mean difference below 1e-3 and max below 1e-2 of the jump across the shock; so does the
+//    rule that makes the fastest branch a viscosity, on the corner deck's binder shock;
 //  - the box spectrum and the lumping rule by hand.
 #include <gtest/gtest.h>
 
@@ -159,6 +160,24 @@ TEST(Maxwell, ShearRampReproducesTheSeriesInEveryPlaneIn3D) {
   shear_ramp_matches_series(3, 1, 2, 1e-13);
 }
 
+namespace {
+// Max and mean differences of field f between two runs, relative to the jump across the
+// shock in the first.
+struct FieldDifference {
+  double max = 0, mean = 0;
+};
+FieldDifference relative_difference(Simulation& reference, Simulation& other, const char* f) {
+  const auto a = testing_helpers::samples(reference, f), b = testing_helpers::samples(other, f);
+  double diff = 0, l1 = 0, scale = 0;
+  for (size_t n = 0; n < a.value.size(); ++n) {
+    diff = std::max(diff, std::fabs(a.value[n] - b.value[n]));
+    l1 += std::fabs(a.value[n] - b.value[n]) / a.value.size();
+    scale = std::max(scale, std::fabs(a.value[n] - a.value.back()));
+  }
+  return {diff / scale, l1 / scale};
+}
+}  // namespace
+
 TEST(Maxwell, LumpedMatchesFullOnAShock) {
   PBX_SKIP_UNDER_ASAN("two shock runs with 23 and 7 branches: 10 s with OpenMP, 165 s under ASan");
   std::unique_ptr<Simulation> run[2];
@@ -172,19 +191,64 @@ TEST(Maxwell, LumpedMatchesFullOnAShock) {
   EXPECT_EQ(run[0]->solver().material().strength.n_branches, 23);
   EXPECT_EQ(run[1]->solver().material().strength.n_branches, 7);
   for (const char* f : {"pressure", "velocity_x", "stress_dev_xx", "density"}) {
-    const auto a = testing_helpers::samples(*run[0], f), b = testing_helpers::samples(*run[1], f);
-    // Max and mean differences, relative to the jump across the shock. The max sits at the
-    // shock front, where a tiny shift of the front shows up in full.
-    double diff = 0, l1 = 0, scale = 0;
-    for (size_t n = 0; n < a.value.size(); ++n) {
-      diff = std::max(diff, std::fabs(a.value[n] - b.value[n]));
-      l1 += std::fabs(a.value[n] - b.value[n]) / a.value.size();
-      scale = std::max(scale, std::fabs(a.value[n] - a.value.back()));
-    }
-    std::cout << f << ": |full - lumped| max " << diff / scale << ", mean " << l1 / scale << " of the jump " << scale << std::endl;
-    EXPECT_LT(diff, 1e-2 * scale) << f;
-    EXPECT_LT(l1, 1e-3 * scale) << f;
+    // The max sits at the shock front, where a tiny shift of the front shows up in full.
+    const FieldDifference d = relative_difference(*run[0], *run[1], f);
+    std::cout << f << ": |full - lumped| max " << d.max << ", mean " << d.mean << " of the jump" << std::endl;
+    EXPECT_LT(d.max, 1e-2) << f;
+    EXPECT_LT(d.mean, 1e-3) << f;
   }
   // The shock carries a deviatoric stress (the glassy response): the test is not vacuous.
   EXPECT_LT(testing_helpers::mean_over(*run[0], "stress_dev_xx", 2e-5, 6e-5), -1e6);
+}
+
+
+// The corner deck's shock in the binder (inputs/paper/corner.xml: Up = 2500 m/s, dx = 0.4 um,
+// 15 ns) with viscous lumping, the rule docs/materials.md suggests for coarse runs of that
+// deck: the 1e-11 s branch, which caps the time step at its tau, becomes a viscosity G tau
+// (lump_viscous_below 2e-11 s). As a viscosity (4.5e-4 Pa s) it carries at most 2 G tau D
+// ~ 2 MPa in the front, against ~20 GPa of shock pressure, and the viscous limit is off by
+// ~tau / (front rise time ~ 1.7e-10 s). Three runs:
+//  - all 23 branches (the reference; its time step is capped at the 1e-11 s tau);
+//  - the rule at the same time step (Time/max_dt 1e-11): the model's own difference, held to
+//    the bounds of the elastic lumping above;
+//  - the rule at its CFL step (1.4e-11 s in 1D): fewer steps, and a front whose profile
+//    differs by the CFL number's effect (measured 1.5 % of the jump at the front in p, not
+//    asserted), held to the mean bound. In 2D at 0.4 um the CFL step is below 1e-11 s
+//    (perf/RESULTS.md), so there the rule saves a branch, not steps.
+TEST(Maxwell, ViscousLumpingMatchesFullOnTheCornerShock) {
+  PBX_SKIP_UNDER_ASAN("three 1D shock runs with 23, 6 and 6 branches");
+  std::ostringstream log;
+  auto run = [&](bool lumped, double max_dt, const std::string& name) {
+    auto deck = testing_helpers::shipped_deck("inputs/verification/maxwell_shock.xml");
+    deck.sublist("Time").set("end_time", 15e-9).set("max_dt", max_dt);
+    deck.sublist("Mesh").set("cells_x", 500);
+    deck.sublist("Boundary").set("piston_speed", 2500.0);
+    auto& maxwell = deck.sublist("Material").sublist("Maxwell");
+    maxwell.set("lumping", lumped);
+    if (lumped) maxwell.set("lump_viscous_below", 2e-11);
+    deck.sublist("Output").set("directory", testing_helpers::test_output_path("maxwell_corner_shock_" + name));
+    return testing_helpers::run_deck_list(deck, log);
+  };
+  auto full = run(false, 0, "full");
+  auto same_dt = run(true, 1e-11, "lumped_same_dt");
+  auto cfl_dt = run(true, 0, "lumped");
+  EXPECT_EQ(full->solver().material().strength.n_branches, 23);
+  // 15 ns x 100: tau > 1.5e-6 s is elastic (1e-5 ... 1e10 and G_0: one branch); 1e-11 is
+  // viscous; 1e-10 ... 1e-6 stay (5).
+  const auto& lumped = cfl_dt->solver().material().strength;
+  EXPECT_EQ(lumped.n_branches, 6);
+  EXPECT_NEAR(lumped.viscosity, (1e9 - 2e6) / 22 * 1e-11, 1e-9 * lumped.viscosity);
+  std::cout << "steps: full " << full->clock().step << ", lumped at the same dt " << same_dt->clock().step
+            << ", lumped at its CFL dt " << cfl_dt->clock().step << std::endl;
+  EXPECT_GE(full->clock().step, 1500);  // dt <= 1e-11 s over 15 ns
+  EXPECT_LT(cfl_dt->clock().step, 0.8 * full->clock().step);
+  for (const char* f : {"pressure", "velocity_x", "stress_dev_xx", "density"}) {
+    const FieldDifference model = relative_difference(*full, *same_dt, f), both = relative_difference(*full, *cfl_dt, f);
+    std::cout << f << ": |full - lumped| at the same dt max " << model.max << ", mean " << model.mean
+              << "; at the CFL dt max " << both.max << ", mean " << both.mean << " (of the jump)" << std::endl;
+    EXPECT_LT(model.max, 1e-2) << f;
+    EXPECT_LT(model.mean, 1e-3) << f;
+    EXPECT_LT(both.mean, 1e-3) << f;
+  }
+  EXPECT_LT(testing_helpers::mean_over(*full, "stress_dev_xx", 2e-5, 6e-5), -1e6);
 }

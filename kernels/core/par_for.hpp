@@ -28,23 +28,25 @@ inline Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<4>, Schedule> box_policy(co
 
 inline bool box_is_empty(const IndexBox& b) { return b.i1 <= b.i0 || b.j1 <= b.j0 || b.k1 <= b.k0 || b.np <= 0; }
 
+// A launch over the box with tiles handed out by `Schedule`.
+template <class Schedule, class Functor>
+inline void for_over_box(const std::string& name, const IndexBox& box, const Functor& f) {
+  if (box_is_empty(box)) return;
+  if (box.patches.extent(0) == 0) return Kokkos::parallel_for(name, box_policy<Schedule>(box), f);
+  const IntView1 ids = box.patches;
+  Kokkos::parallel_for(name, box_policy<Schedule>(box), KOKKOS_LAMBDA(int q, int k, int j, int i) { f(ids(q), k, j, i); });
+}
+
 template <class Functor>
 inline void par_for(const std::string& name, const IndexBox& box, const Functor& f) {
-  if (box_is_empty(box)) return;
-  if (box.patches.extent(0) == 0) return Kokkos::parallel_for(name, box_policy(box), f);
-  const IntView1 ids = box.patches;
-  Kokkos::parallel_for(name, box_policy(box), KOKKOS_LAMBDA(int q, int k, int j, int i) { f(ids(q), k, j, i); });
+  for_over_box<Kokkos::Schedule<Kokkos::Static>>(name, box, f);
 }
 
 // The same with tiles handed out dynamically, for kernels whose work gathers in a few
 // patches (the ghost-fluid extension: only band cells probe and solve a Riemann problem).
 template <class Functor>
 inline void par_for_dynamic(const std::string& name, const IndexBox& box, const Functor& f) {
-  using Dynamic = Kokkos::Schedule<Kokkos::Dynamic>;
-  if (box_is_empty(box)) return;
-  if (box.patches.extent(0) == 0) return Kokkos::parallel_for(name, box_policy<Dynamic>(box), f);
-  const IntView1 ids = box.patches;
-  Kokkos::parallel_for(name, box_policy<Dynamic>(box), KOKKOS_LAMBDA(int q, int k, int j, int i) { f(ids(q), k, j, i); });
+  for_over_box<Kokkos::Schedule<Kokkos::Dynamic>>(name, box, f);
 }
 
 // Flat 1D loop, for lists (ghost maps, probes).
