@@ -74,7 +74,13 @@ set_tests_properties(mpi2.too_few_patches_exits_2 PROPERTIES TIMEOUT 60 ENVIRONM
 # The physics tests again on 2 ranks: patches split across ranks, halos over MPI.
 add_test(NAME mpi2.physics_tests COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock_tests>
          --gtest_filter=Conservation.*:Restart.*:GhostFluid.RankAndPatch*:MultiMaterialRun.*:IsentropicVortex.*:ShockTube.*:Boundaries.*:EulerFlux.Uniform*:Outputs.*:Materials/Hugoniot.*Up1500:ElasticPlastic.PistonMatchesExactPack:Tarver.*Solver:Conduction.*)
-set_tests_properties(mpi2.physics_tests PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false" PROCESSORS 2)
+# Under ASan it took more than 300 s on a slow 2-core VM (2026-12-21), against ~30 s with OpenMP.
+if(PBX_SANITIZE)
+  set(_mpi2_physics_timeout 900)
+else()
+  set(_mpi2_physics_timeout 300)
+endif()
+set_tests_properties(mpi2.physics_tests PROPERTIES TIMEOUT ${_mpi2_physics_timeout} ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false" PROCESSORS 2)
 # ParaView opens the XDMF sidecars (only where Debian's python3-paraview is installed; it is
 # not a build dependency).
 execute_process(COMMAND /usr/bin/python3 -c "import paraview.simple" RESULT_VARIABLE PBX_NO_PARAVIEW OUTPUT_QUIET ERROR_QUIET)
