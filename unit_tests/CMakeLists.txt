@@ -74,9 +74,9 @@ set_tests_properties(mpi2.too_few_patches_exits_2 PROPERTIES TIMEOUT 60 ENVIRONM
 # The physics tests again on 2 ranks: patches split across ranks, halos over MPI.
 add_test(NAME mpi2.physics_tests COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock_tests>
          --gtest_filter=Conservation.*:Restart.*:GhostFluid.RankAndPatch*:MultiMaterialRun.*:IsentropicVortex.*:ShockTube.*:Boundaries.*:EulerFlux.Uniform*:Outputs.*:Materials/Hugoniot.*Up1500:ElasticPlastic.PistonMatchesExactPack:Tarver.*Solver:Conduction.*)
-# Under ASan it took more than 300 s on a slow 2-core VM (2026-12-21), against ~30 s with OpenMP.
+# Under ASan it took more than 300 s on a slow 2-core VM (2026-12-21; 725 s alone while a fuzzer ran beside it), against ~30 s with OpenMP.
 if(PBX_SANITIZE)
-  set(_mpi2_physics_timeout 900)
+  set(_mpi2_physics_timeout 1200)
 else()
   set(_mpi2_physics_timeout 300)
 endif()
