@@ -176,18 +176,24 @@ FieldDifference relative_difference(Simulation& reference, Simulation& other, co
   }
   return {diff / scale, l1 / scale};
 }
+
+// inputs/verification/maxwell_shock.xml as `edit` leaves it, with the lumping rule on or off,
+// written under test_output/maxwell_<name>.
+std::unique_ptr<Simulation> run_maxwell_shock(Teuchos::ParameterList deck, bool lumped, const std::string& name,
+                                              std::ostream& log) {
+  deck.sublist("Material").sublist("Maxwell").set("lumping", lumped);
+  deck.sublist("Output").set("directory", testing_helpers::test_output_path("maxwell_" + name));
+  return testing_helpers::run_deck_list(deck, log);
+}
 }  // namespace
 
 TEST(Maxwell, LumpedMatchesFullOnAShock) {
   PBX_SKIP_UNDER_ASAN("two shock runs with 23 and 7 branches: 10 s with OpenMP, 165 s under ASan");
   std::unique_ptr<Simulation> run[2];
   std::ostringstream log;
-  for (int lumped = 0; lumped < 2; ++lumped) {
-    auto deck = testing_helpers::shipped_deck("inputs/verification/maxwell_shock.xml");
-    deck.sublist("Material").sublist("Maxwell").set("lumping", lumped == 1);
-    deck.sublist("Output").set("directory", testing_helpers::test_output_path(std::string("maxwell_shock_") + (lumped ? "lumped" : "full")));
-    run[lumped] = testing_helpers::run_deck_list(deck, log);
-  }
+  for (int lumped = 0; lumped < 2; ++lumped)
+    run[lumped] = run_maxwell_shock(testing_helpers::shipped_deck("inputs/verification/maxwell_shock.xml"), lumped == 1,
+                                    lumped ? "shock_lumped" : "shock_full", log);
   EXPECT_EQ(run[0]->solver().material().strength.n_branches, 23);
   EXPECT_EQ(run[1]->solver().material().strength.n_branches, 7);
   for (const char* f : {"pressure", "velocity_x", "stress_dev_xx", "density"}) {
@@ -200,7 +206,6 @@ TEST(Maxwell, LumpedMatchesFullOnAShock) {
   // The shock carries a deviatoric stress (the glassy response): the test is not vacuous.
   EXPECT_LT(testing_helpers::mean_over(*run[0], "stress_dev_xx", 2e-5, 6e-5), -1e6);
 }
-
 
 // The corner deck's shock in the binder (inputs/paper/corner.xml: Up = 2500 m/s, dx = 0.4 um,
 // 15 ns) with viscous lumping, the rule docs/materials.md suggests for coarse runs of that
@@ -223,11 +228,8 @@ TEST(Maxwell, ViscousLumpingMatchesFullOnTheCornerShock) {
     deck.sublist("Time").set("end_time", 15e-9).set("max_dt", max_dt);
     deck.sublist("Mesh").set("cells_x", 500);
     deck.sublist("Boundary").set("piston_speed", 2500.0);
-    auto& maxwell = deck.sublist("Material").sublist("Maxwell");
-    maxwell.set("lumping", lumped);
-    if (lumped) maxwell.set("lump_viscous_below", 2e-11);
-    deck.sublist("Output").set("directory", testing_helpers::test_output_path("maxwell_corner_shock_" + name));
-    return testing_helpers::run_deck_list(deck, log);
+    if (lumped) deck.sublist("Material").sublist("Maxwell").set("lump_viscous_below", 2e-11);
+    return run_maxwell_shock(deck, lumped, "corner_shock_" + name, log);
   };
   auto full = run(false, 0, "full");
   auto same_dt = run(true, 1e-11, "lumped_same_dt");
