@@ -1,9 +1,8 @@
 # The libFuzzer harness of the deck reader and validator (deck_fuzzer.cpp), a CMake project of
 # its own because libFuzzer needs clang while the main build uses GCC. fuzz/run_fuzz.sh
 # configures it into build/fuzz/obj. Like the Serial flavour it uses Debian's binary Trilinos.
-# pbxshock's sources are compiled again here with ASan + UBSan; only src/ (the readers and
-# validators) also gets libFuzzer's coverage instrumentation, so that the search is guided by
-# the input code and not by the kernels the readers happen to pull in.
+# The reader's sources are compiled again here with ASan + UBSan and libFuzzer's coverage
+# instrumentation; the kernels and the solver are not part of the harness.
 cmake_minimum_required(VERSION 3.20)
 project(pbxshock_fuzz LANGUAGES C CXX)
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -21,12 +20,18 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Tpetra REQUIRED PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/Tpetra NO_DEFAULT_PATH)
 
 set(PBX_FUZZ_SANITIZERS -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined)
-file(GLOB PBX_KERNEL_SOURCES CONFIGURE_DEPENDS ${PBX_ROOT}/kernels/*/*.cpp)
-file(GLOB PBX_HOST_SOURCES CONFIGURE_DEPENDS ${PBX_ROOT}/src/*/*.cpp)
-
-# As in the top-level CMakeLists.txt: where io/run_plots.cpp finds the plotting scripts.
-set_source_files_properties(${PBX_ROOT}/src/io/run_plots.cpp PROPERTIES
-  COMPILE_DEFINITIONS "PBX_SCRIPTS_DIR=\"${PBX_ROOT}/scripts\"")
+# Only the reader and validator's own sources are compiled: the deck reader (src/input), the
+# parameter readers of every section (src/*/*_parameters.cpp) and the few files they call.
+# Compiling all of src/ and kernels/ again took about 12 of CI's 90 minutes (2026-12-21), and
+# the harness links 17 of those 71 objects. A new reader file that is not named here fails the
+# link with an undefined symbol: add it to this list.
+file(GLOB PBX_READER_SOURCES CONFIGURE_DEPENDS ${PBX_ROOT}/src/input/*.cpp ${PBX_ROOT}/src/*/*_parameters.cpp)
+list(APPEND PBX_READER_SOURCES
+  ${PBX_ROOT}/src/run/run_config.cpp
+  ${PBX_ROOT}/src/run/piston_inflow.cpp
+  ${PBX_ROOT}/src/geometry/shape_set.cpp
+  ${PBX_ROOT}/src/solver/hmx_thermal_table.cpp
+  ${PBX_ROOT}/src/solver/maxwell_spectrum.cpp)
 
 add_library(pbx_fuzz_deps INTERFACE)
 target_include_directories(pbx_fuzz_deps INTERFACE ${PBX_ROOT}/kernels ${PBX_ROOT}/src)
@@ -34,13 +39,12 @@ target_include_directories(pbx_fuzz_deps SYSTEM INTERFACE ${Tpetra_INCLUDE_DIRS}
 target_link_libraries(pbx_fuzz_deps INTERFACE ${Tpetra_LIBRARIES} ${Tpetra_TPL_LIBRARIES} MPI::MPI_CXX HDF5::HDF5)
 target_compile_options(pbx_fuzz_deps INTERFACE ${PBX_FUZZ_SANITIZERS})
 
-add_library(pbx_fuzz_kernels OBJECT ${PBX_KERNEL_SOURCES})
-target_link_libraries(pbx_fuzz_kernels PRIVATE pbx_fuzz_deps)
-add_library(pbx_fuzz_host OBJECT ${PBX_HOST_SOURCES})
-target_link_libraries(pbx_fuzz_host PRIVATE pbx_fuzz_deps)
-target_compile_options(pbx_fuzz_host PRIVATE -fsanitize=fuzzer-no-link)
+# A static library, so that the link takes only the members the harness needs.
+add_library(pbx_fuzz_reader STATIC ${PBX_READER_SOURCES})
+target_link_libraries(pbx_fuzz_reader PRIVATE pbx_fuzz_deps)
+target_compile_options(pbx_fuzz_reader PRIVATE -fsanitize=fuzzer-no-link)
 
-add_executable(deck_fuzzer deck_fuzzer.cpp $<TARGET_OBJECTS:pbx_fuzz_kernels> $<TARGET_OBJECTS:pbx_fuzz_host>)
-target_link_libraries(deck_fuzzer PRIVATE pbx_fuzz_deps)
+add_executable(deck_fuzzer deck_fuzzer.cpp)
+target_link_libraries(deck_fuzzer PRIVATE pbx_fuzz_reader pbx_fuzz_deps)
 target_compile_options(deck_fuzzer PRIVATE -fsanitize=fuzzer)
 target_link_options(deck_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -72,14 +72,20 @@ add_test(NAME mpi2.too_few_patches_exits_2 COMMAND bash -c
   "out=$(${PBX_MPIEXEC} ${PBX_MPI_FLAGS_TEXT} $<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_SOURCE_DIR}/decks/one_patch.xml 2>&1); code=$?; echo \"$out\"; [ $code -eq 2 ] && [ $(echo \"$out\" | grep -c 'Mesh: 1 patches for 2 ranks') -eq 1 ]")
 set_tests_properties(mpi2.too_few_patches_exits_2 PROPERTIES TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1" PROCESSORS 2)
 # The physics tests again on 2 ranks: patches split across ranks, halos over MPI.
-add_test(NAME mpi2.physics_tests COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock_tests>
-         --gtest_filter=Conservation.*:Restart.*:GhostFluid.RankAndPatch*:MultiMaterialRun.*:IsentropicVortex.*:ShockTube.*:Boundaries.*:EulerFlux.Uniform*:Outputs.*:Materials/Hugoniot.*Up1500:ElasticPlastic.PistonMatchesExactPack:Tarver.*Solver:Conduction.*)
-# Under ASan it took more than 300 s on a slow 2-core VM (2026-12-21; 725 s alone while a fuzzer ran beside it), against ~30 s with OpenMP.
+set(_mpi2_physics_filter Conservation.*:Restart.*:GhostFluid.RankAndPatch*:MultiMaterialRun.*:IsentropicVortex.*:ShockTube.*:Boundaries.*:EulerFlux.Uniform*:Outputs.*:Materials/Hugoniot.*Up1500:ElasticPlastic.PistonMatchesExactPack:Tarver.*Solver:Conduction.*)
 if(PBX_SANITIZE)
-  set(_mpi2_physics_timeout 1200)
+  # Under ASan this test took 725 s on a slow 2-core VM (2026-12-21), against ~30 s with
+  # OpenMP, and CI came within 7 minutes of its 90. Its four heaviest cases (520 of those
+  # 725 s) are left out here: they run on 2 ranks in the OpenMP and Serial flavours and on one
+  # rank under ASan, and the cases kept here still cross every MPI path under ASan (halo
+  # exchange of several packs and levelsets, the reductions, checkpoints of split patches).
+  string(APPEND _mpi2_physics_filter -GhostFluid.RankAndPatchCountsDoNotChangeTheResult:Boundaries.SodAlongZIn3D:ElasticPlastic.PistonMatchesExactPack:MultiMaterialRun.ShippedCornerDeckRunsOnACoarseMesh)
+  set(_mpi2_physics_timeout 900)
 else()
   set(_mpi2_physics_timeout 300)
 endif()
+add_test(NAME mpi2.physics_tests COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock_tests>
+         --gtest_filter=${_mpi2_physics_filter})
 set_tests_properties(mpi2.physics_tests PROPERTIES TIMEOUT ${_mpi2_physics_timeout} ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false" PROCESSORS 2)
 # ParaView opens the XDMF sidecars (only where Debian's python3-paraview is installed; it is
 # not a build dependency).
