@@ -8,15 +8,9 @@
 #include <map>
 #include <vector>
 
-namespace pbxshock {
+#include "mesh/logical_location.hpp"
 
-struct LogicalLocation {
-  int level = 0;
-  std::array<long, 3> lx{0, 0, 0};
-  bool operator<(const LogicalLocation& o) const {
-    return level != o.level ? level < o.level : lx < o.lx;
-  }
-};
+namespace pbxshock {
 
 // Offsets (-1, 0, 1)^3 flattened as (oz+1)*9 + (oy+1)*3 + (ox+1); index 13 is the patch itself.
 constexpr int neighbour_slots = 27;
