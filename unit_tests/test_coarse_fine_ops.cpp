@@ -1,0 +1,165 @@
+// Restriction and prolongation between a coarse cell and its children
+// (kernels/amr/coarse_fine_ops.hpp): restriction of prolongation is the identity, central
+// prolongation reproduces a linear field exactly, minmod creates no new extrema. References
+// are exact: the cell average of a linear field is its value at the cell centre, so the
+// children of a linear coarse field are the field at the children's centres.
+#include <gtest/gtest.h>
+
+#include <Kokkos_Core.hpp>
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "amr/coarse_fine_ops.hpp"
+
+using namespace pbxshock;
+
+namespace {
+
+// A periodic coarse grid of n^dim cells on the host.
+struct Grid {
+  int dim, n;
+  std::vector<double> v;
+  Grid(int dim_, int n_) : dim(dim_), n(n_), v(std::size_t(std::pow(n_, dim_)), 0.0) {}
+  double& operator()(int i, int j, int k) {
+    auto w = [this](int c) { return ((c % n) + n) % n; };
+    return v[(std::size_t(dim >= 3 ? w(k) : 0) * (dim >= 2 ? n : 1) + (dim >= 2 ? w(j) : 0)) * n + w(i)];
+  }
+};
+
+// The children of coarse cell (i, j, k), in child-bit order (x lowest).
+std::vector<double> children(Grid& g, int i, int j, int k, ProlongationSlope slope) {
+  auto at = [&](int ox, int oy, int oz) { return g(i + ox, j + oy, k + oz); };
+  std::vector<double> out;
+  for (int c = 0; c < (1 << g.dim); ++c)
+    out.push_back(prolonged_value(at, g.dim, c & 1, (c >> 1) & 1, (c >> 2) & 1, slope));
+  return out;
+}
+
+double restrict_children(const std::vector<double>& kids, int dim) {
+  auto at = [&](int i, int j, int k) { return kids[std::size_t(i + 2 * j + 4 * k)]; };
+  return restricted_value(at, dim);
+}
+
+}  // namespace
+
+TEST(CoarseFineOps, MinmodByHand) {
+  EXPECT_EQ(minmod(1.0, 3.0), 1.0);
+  EXPECT_EQ(minmod(-4.0, -2.0), -2.0);
+  EXPECT_EQ(minmod(1.0, -1.0), 0.0);
+  EXPECT_EQ(minmod(0.0, 5.0), 0.0);
+}
+
+TEST(CoarseFineOps, RestrictionOfProlongationIsTheIdentity) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> value(-3.0, 7.0);
+  for (int dim : {1, 2, 3}) {
+    Grid g(dim, 6);
+    for (double& x : g.v) x = value(rng);
+    for (auto slope : {ProlongationSlope::minmod, ProlongationSlope::central}) {
+      double worst = 0;
+      for (int k = 0; k < (dim >= 3 ? g.n : 1); ++k)
+        for (int j = 0; j < (dim >= 2 ? g.n : 1); ++j)
+          for (int i = 0; i < g.n; ++i)
+            worst = std::max(worst, std::abs(restrict_children(children(g, i, j, k, slope), dim) - g(i, j, k)));
+      // Round-off of 2^dim additions of values of order 10 (an ulp of 10 is 1.8e-15).
+      EXPECT_LT(worst, 2e-14) << "dim " << dim;
+    }
+  }
+}
+
+TEST(CoarseFineOps, CentralProlongationIsExactForLinearFields) {
+  for (int dim : {1, 2, 3}) {
+    const int n = 8;
+    const double h = 0.125, a = 1.5, b[3] = {2.0, -0.75, 0.3};
+    auto f = [&](double x, double y, double z) { return a + b[0] * x + b[1] * y + (dim >= 3 ? b[2] * z : 0) * 1; };
+    // No wrap: interior coarse cells only, so the field is linear on every stencil.
+    auto coarse_at = [&](int i, int j, int k) {
+      return f((i + 0.5) * h, dim >= 2 ? (j + 0.5) * h : 0, dim >= 3 ? (k + 0.5) * h : 0);
+    };
+    double worst[2] = {0, 0};
+    for (int k = 1; k < (dim >= 3 ? n - 1 : 2); ++k)
+      for (int j = 1; j < (dim >= 2 ? n - 1 : 2); ++j)
+        for (int i = 1; i < n - 1; ++i) {
+          const int kk = dim >= 3 ? k : 0, jj = dim >= 2 ? j : 0;
+          auto at = [&](int ox, int oy, int oz) { return coarse_at(i + ox, jj + oy, kk + oz); };
+          for (int c = 0; c < (1 << dim); ++c) {
+            const int cb[3] = {c & 1, (c >> 1) & 1, (c >> 2) & 1};
+            const double exact = f((i + 0.25 + 0.5 * cb[0]) * h, dim >= 2 ? (jj + 0.25 + 0.5 * cb[1]) * h : 0,
+                                   dim >= 3 ? (kk + 0.25 + 0.5 * cb[2]) * h : 0);
+            int s = 0;
+            for (auto slope : {ProlongationSlope::central, ProlongationSlope::minmod}) {
+              const double got = prolonged_value(at, dim, cb[0], cb[1], cb[2], slope);
+              worst[s] = std::max(worst[s], std::abs(got - exact));
+              ++s;
+            }
+          }
+        }
+    // Central: exact to round-off. Minmod also, since both one-sided differences agree on a
+    // linear field (b has no zero component, so no slope is clipped).
+    EXPECT_LT(worst[0], 1e-14) << "dim " << dim;
+    EXPECT_LT(worst[1], 1e-14) << "dim " << dim;
+  }
+}
+
+TEST(CoarseFineOps, MinmodCreatesNoNewExtrema) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> value(0.0, 1.0);
+  for (int dim : {1, 2, 3}) {
+    Grid g(dim, 7);
+    for (double& x : g.v) x = value(rng);
+    long clipped = 0;
+    for (int k = 0; k < (dim >= 3 ? g.n : 1); ++k)
+      for (int j = 0; j < (dim >= 2 ? g.n : 1); ++j)
+        for (int i = 0; i < g.n; ++i) {
+          // The stencil the prolongation reads: the cell and its face neighbours.
+          double lo = g(i, j, k), hi = lo;
+          for (int d = 0; d < dim; ++d)
+            for (int s : {-1, 1}) {
+              const double v = g(i + s * (d == 0), j + s * (d == 1), k + s * (d == 2));
+              lo = std::min(lo, v), hi = std::max(hi, v);
+            }
+          for (double kid : children(g, i, j, k, ProlongationSlope::minmod)) {
+            EXPECT_GE(kid, lo - 1e-15);
+            EXPECT_LE(kid, hi + 1e-15);
+          }
+          for (double kid : children(g, i, j, k, ProlongationSlope::central)) clipped += kid < lo - 1e-15 || kid > hi + 1e-15;
+        }
+    // The same random field does give new extrema with the central slope: the bound is the
+    // limiter's doing.
+    EXPECT_GT(clipped, 0) << "dim " << dim;
+  }
+  // At a local maximum the limited children are all the coarse value.
+  Grid g(2, 3);
+  g(1, 1, 0) = 2.0;
+  g(0, 1, 0) = 1.0, g(2, 1, 0) = 1.5, g(1, 0, 0) = 0.5, g(1, 2, 0) = 1.9;
+  for (double kid : children(g, 1, 1, 0, ProlongationSlope::minmod)) EXPECT_EQ(kid, 2.0);
+}
+
+TEST(CoarseFineOps, RunInsideAKernel) {
+  // The operators in a Kokkos kernel of the default execution space: prolong a coarse
+  // periodic 2D field onto its fine grid, restrict it back, and reduce the largest change.
+  const int n = 16;
+  Kokkos::View<double**> coarse("coarse", n, n), fine("fine", 2 * n, 2 * n);
+  auto coarse_host = Kokkos::create_mirror_view(coarse);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) coarse_host(j, i) = std::sin(0.7 * i) + 0.3 * std::cos(1.3 * j) + 0.01 * i * j;
+  Kokkos::deep_copy(coarse, coarse_host);
+  Kokkos::parallel_for("prolong", Kokkos::MDRangePolicy<Kokkos::Rank<2>>({0, 0}, {2 * n, 2 * n}),
+                       KOKKOS_LAMBDA(int jf, int if_) {
+                         const int i = if_ / 2, j = jf / 2;
+                         auto at = [&](int ox, int oy, int) { return coarse((j + oy + n) % n, (i + ox + n) % n); };
+                         fine(jf, if_) = prolonged_value(at, 2, if_ % 2, jf % 2, 0, ProlongationSlope::minmod);
+                       });
+  double worst = 0;
+  Kokkos::parallel_reduce(
+      "restrict", Kokkos::MDRangePolicy<Kokkos::Rank<2>>({0, 0}, {n, n}),
+      KOKKOS_LAMBDA(int j, int i, double& w) {
+        auto at = [&](int a, int b, int) { return fine(2 * j + b, 2 * i + a); };
+        const double change = math::fabs(restricted_value(at, 2) - coarse(j, i));
+        if (change > w) w = change;
+      },
+      Kokkos::Max<double>(worst));
+  EXPECT_LT(worst, 1e-15);
+}
