@@ -75,6 +75,15 @@ message(STATUS "pbxshock: ${PBX_BACKEND} flavour, Kokkos config ${PBX_KOKKOS_CON
 # The library is built from one source list; pbx_add_library makes a copy per execution space.
 file(GLOB PBX_KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/kernels/*/*.cpp)
 file(GLOB PBX_HOST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/*.cpp)
+# The units that include Tpetra (src/tpetra/) are host code that does not depend on the
+# execution space: one library of their own, compiled once and linked into every copy of the
+# library, since Tpetra's headers are slow to compile.
+file(GLOB PBX_TPETRA_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tpetra/*.cpp)
+list(FILTER PBX_HOST_SOURCES EXCLUDE REGEX "/src/tpetra/")
+add_library(pbx_tpetra STATIC ${PBX_TPETRA_SOURCES})
+target_include_directories(pbx_tpetra PUBLIC ${PROJECT_SOURCE_DIR}/kernels ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(pbx_tpetra PUBLIC pbx_trilinos MPI::MPI_CXX)
+target_compile_options(pbx_tpetra PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 # Where the executable finds the plotting scripts it runs for Output/plots (io/run_plots.cpp).
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/io/run_plots.cpp PROPERTIES
@@ -83,7 +92,7 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/io/run_plots.cpp PROPERTIE
 function(pbx_add_library name)
   add_library(${name} STATIC ${PBX_KERNEL_SOURCES} ${PBX_HOST_SOURCES})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/kernels ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(${name} PUBLIC pbx_trilinos MPI::MPI_CXX HDF5::HDF5)
+  target_link_libraries(${name} PUBLIC pbx_tpetra pbx_trilinos MPI::MPI_CXX HDF5::HDF5)
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wno-unused-parameter)
   # FP operations never trap here (no FP exceptions are enabled), so the compiler may evaluate
   # both arms of a select: without it GCC keeps ENO3's stencil choice as branches and the
