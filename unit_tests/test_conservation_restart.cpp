@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/error.hpp"
 #include "core/variables.hpp"
 #include "run_helpers.hpp"
 #include "test_paths.hpp"
@@ -84,4 +85,24 @@ TEST(Restart, BitForBitWithUninterruptedRun) {
   const auto rows = testing_helpers::csv_rows(test_output_path("restart_full/history.csv"));
   ASSERT_EQ(long(rows.size()), steps + 1);
   for (long n = 0; n <= steps; ++n) EXPECT_EQ(long(rows[n][0]), n);
+}
+
+TEST(Restart, RefusesACheckpointWhosePatchesLieElsewhere) {
+  // 3 x 2 patches written, 2 x 3 patches of the same size read: the same row count and row
+  // shape, but each row is another patch. This is also what a checkpoint from before gids
+  // followed Morton order looks like to a 2D mesh.
+  std::ostringstream log;
+  testing_helpers::run_deck(
+      periodic_blast_deck("restart_layout").set("Output/checkpoint_every", 5), log);
+  const std::string checkpoint = test_output_path("restart_layout/checkpoint_000005.h5");
+  try {
+    testing_helpers::run_deck(periodic_blast_deck("restart_layout_other")
+                                  .set("Mesh/cells_x", 32)
+                                  .set("Mesh/cells_y", 48)
+                                  .set("Output/restart_from", checkpoint),
+                              log);
+    FAIL() << "the restart went ahead";
+  } catch (const pbxshock::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds its patches in another order than this mesh"), std::string::npos) << e.what();
+  }
 }

@@ -1,4 +1,4 @@
-// Quadtree and halo-plan unit tests, against counts and indices worked out by hand.
+// Mesh partition and halo-plan unit tests, against counts and indices worked out by hand.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,39 +7,34 @@
 #include "core/variables.hpp"
 #include "mesh/halo_plan.hpp"
 #include "mesh/mesh.hpp"
+#include "mesh/weighted_partition.hpp"
 
 using namespace pbxshock;
 
-TEST(Quadtree, NeighbourTablesPeriodicAndNot) {
-  // 3 x 2 patches, periodic in x only. Patch gids run x fastest: gid = x + 3 y.
-  Quadtree t(2, {3, 2, 1}, {true, false, false}, 1);
-  ASSERT_EQ(t.size(), 6);
-  const auto& corner = t.node(0);  // (0, 0)
-  EXPECT_EQ(corner.neighbour[neighbour_slot(1, 0, 0)], 1);
-  EXPECT_EQ(corner.neighbour[neighbour_slot(-1, 0, 0)], 2);   // wraps in x
-  EXPECT_EQ(corner.neighbour[neighbour_slot(0, 1, 0)], 3);
-  EXPECT_EQ(corner.neighbour[neighbour_slot(0, -1, 0)], -1);  // wall in y
-  EXPECT_EQ(corner.neighbour[neighbour_slot(-1, 1, 0)], 5);   // wrapped diagonal
-  EXPECT_EQ(corner.neighbour[neighbour_slot(0, 0, 1)], -1);   // no z in 2D
-  EXPECT_EQ(corner.neighbour[neighbour_slot(0, 0, 0)], 0);
-  LogicalLocation l;
-  l.lx = {2, 1, 0};
-  EXPECT_EQ(t.find(l), 5);
-  l.lx = {3, 1, 0};
-  EXPECT_EQ(t.find(l), -1);
-}
-
-TEST(Quadtree, BlockPartitionOverRanks) {
-  Quadtree t(2, {4, 2, 1}, {false, false, false}, 3);
-  std::vector<int> count(3, 0);
-  int last_owner = 0;
-  for (int g = 0; g < t.size(); ++g) {
-    EXPECT_GE(t.node(g).owner, last_owner);  // contiguous blocks in gid order
-    last_owner = t.node(g).owner;
-    ++count[t.node(g).owner];
+TEST(Mesh, PatchesSplitOverRanksInMortonBlocks) {
+  // 4 x 2 patches over 3 ranks: gids follow the Z curve, (0,0) (1,0) (0,1) (1,1) (2,0) (3,0)
+  // (2,1) (3,1), and rank r owns gids floor(g * 3 / 8) == r: 0-2, 3-5, 6-7.
+  MeshSpec m;
+  m.dim = 2;
+  m.cells = {16, 8, 1};
+  m.patch_cells = {4, 4, 1};
+  BoundaryConditions bc;
+  const long z_order[8][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}, {2, 0}, {3, 0}, {2, 1}, {3, 1}};
+  const std::vector<int> first{0, 3, 6, 8};
+  for (int rank = 0; rank < 3; ++rank) {
+    Mesh mesh(m, bc, rank, 3);
+    EXPECT_EQ(mesh.partition(), first);
+    ASSERT_EQ(mesh.num_local(), first[rank + 1] - first[rank]);
+    for (int lp = 0; lp < mesh.num_local(); ++lp) {
+      const int gid = mesh.local_gids()[lp];
+      EXPECT_EQ(gid, first[rank] + lp);
+      EXPECT_EQ(owner_of(mesh.partition(), gid), rank);
+      EXPECT_EQ(mesh.tree().leaf(gid).lx[0], z_order[gid][0]);
+      EXPECT_EQ(mesh.tree().leaf(gid).lx[1], z_order[gid][1]);
+      EXPECT_DOUBLE_EQ(mesh.geometry(lp).x0[0], z_order[gid][0] * 0.25);  // 4 of 16 cells on [0, 1]
+      EXPECT_DOUBLE_EQ(mesh.geometry(lp).x0[1], z_order[gid][1] * 0.5);
+    }
   }
-  EXPECT_EQ(count[0] + count[1] + count[2], 8);
-  for (int c : count) EXPECT_GE(c, 2);
 }
 
 TEST(HaloPlan, EveryGhostCellOnceWithTheRightOps) {
@@ -120,7 +115,7 @@ TEST(HaloPlan, StencilLayersFillFirstAndAlone) {
   Pack5 u("u", np, 1, 1, s.total(1), nx);
   auto h = Kokkos::create_mirror_view(u);
   auto value = [&](int p, int j, int i) {
-    const auto& loc = mesh.tree().node(mesh.local_gids()[p]).loc;
+    const auto& loc = mesh.tree().leaf(mesh.local_gids()[p]);
     const int gx = (int(loc.lx[0]) * 8 + i - s.ng[0] + 16) % 16, gy = (int(loc.lx[1]) * 8 + j - s.ng[1] + 16) % 16;
     return double(gx + 100 * gy);
   };

@@ -170,7 +170,7 @@ TEST(MemoryEstimate, MeshHostStructuresMatchTheHeap) {
   // The tree alone, which every rank holds whatever its share of the patches.
   const size_t tree_before = mallinfo2().uordblks + mallinfo2().hblkhd;
   {
-    pbxshock::Quadtree tree(2, {128, 128, 1}, {false, false, false}, 1);
+    pbxshock::ReplicatedForest tree(2, {128, 128, 1}, {false, false, false}, 0);
     const double tree_grew = double(mallinfo2().uordblks + mallinfo2().hblkhd) - double(tree_before);
     EXPECT_NEAR(tree_grew, e.item("patch tree"), 0.05 * e.item("patch tree"));
   }
@@ -182,7 +182,7 @@ TEST(MemoryEstimate, PartitionCountsEveryPatchOnce) {
       if (n > total) continue;
       long sum = 0, most = 0;
       for (int r = 0; r < n; ++r) {
-        // The same rule as Quadtree: patch g belongs to rank floor(g * n / total).
+        // The rule of the mesh's block partition: patch g belongs to rank floor(g * n / total).
         long own = 0;
         if (total < 100000)
           for (long g = 0; g < total; ++g) own += (g * n) / total == r;

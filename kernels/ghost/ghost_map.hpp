@@ -1,5 +1,5 @@
 // The ghost map: one entry per ghost cell of every patch, naming where its value comes from
-// and what to do to it on the way. Built on the host from the quadtree's neighbour tables and
+// and what to do to it on the way. Built on the host from the forest of patches and
 // the boundary conditions (build_halo_plan, src/mesh/halo_plan.cpp), filled on the device by
 // one kernel (kernels/ghost/ghost_fill.cpp).
 #pragma once

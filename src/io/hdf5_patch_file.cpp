@@ -281,10 +281,10 @@ void write_patch_file(const std::string& path, const Mesh& mesh, const std::vect
   std::vector<long long> loc;
   std::vector<double> x0, dx;
   for (int lp = 0; lp < mesh.num_local(); ++lp) {
-    const auto& node = mesh.tree().node(mesh.local_gids()[lp]);
-    level.push_back(node.loc.level);
+    const LogicalLocation& leaf = mesh.tree().leaf(mesh.local_gids()[lp]);
+    level.push_back(leaf.level);
     for (int d = 0; d < 3; ++d) {
-      loc.push_back(node.loc.lx[d]);
+      loc.push_back(leaf.lx[d]);
       x0.push_back(mesh.geometry(lp).x0[d]);
       dx.push_back(mesh.geometry(lp).dx[d]);
     }
@@ -335,6 +335,29 @@ std::map<std::string, double> read_patch_file(const std::string& path, const Mes
   fapl.close(op, "setting up MPI-IO");
   if (file_id < 0) throw InputError("Output/restart_from: cannot open \"" + path + "\" as an HDF5 checkpoint");
   Handle file(file_id, H5Fclose, Handle::file, op);
+
+  // The rows must hold the patches this mesh gives those gids: a checkpoint written before
+  // gids followed Morton order (2026-12-21), or by another mesh of the same patch count, would
+  // otherwise put every patch's data in the wrong place.
+  {
+    const hid_t patches_id = H5Gopen2(file.id(), "patches", H5P_DEFAULT);
+    if (patches_id < 0) throw RunError("restart: " + path + " has no /patches group");
+    Handle patches(patches_id, H5Gclose, Handle::object, op);
+    std::vector<double> stored(rows.count * 3), level(rows.count);
+    read_rows(op, patches.id(), "logical_location", {rows.total, 3}, rows.first, rows.count, stored.data());
+    read_rows(op, patches.id(), "level", {rows.total}, rows.first, rows.count, level.data());
+    bool same = true;
+    for (int lp = 0; lp < mesh.num_local(); ++lp) {
+      const LogicalLocation& leaf = mesh.tree().leaf(mesh.local_gids()[lp]);
+      same = same && level[lp] == leaf.level;
+      for (int d = 0; d < 3; ++d) same = same && stored[3 * lp + d] == double(leaf.lx[d]);
+    }
+    patches.close(op, "closing group patches");
+    if (!all_ok(same))
+      throw InputError("Output/restart_from: \"" + path + "\" holds its patches in another order than this mesh "
+                       "(a checkpoint of a pbxshock older than 2026-12-21, whose patch ids ran x fastest, or of "
+                       "another mesh); it cannot be restarted from");
+  }
 
   std::map<std::string, double> attributes;
   H5Aiterate2(file.id(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_scalar_attribute, &attributes);

@@ -27,7 +27,7 @@ void write_xdmf(const std::string& xmf_path, const std::string& h5_name, const M
     << "<Grid Name=\"patches\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
     << "<Time Value=\"" << time << "\"/>\n";
   for (long g = 0; g < np; ++g) {
-    const auto& loc = mesh.tree().node(int(g)).loc;
+    const auto& loc = mesh.tree().leaf(int(g));
     double dx[3], x0[3];
     for (int d = 0; d < 3; ++d) {
       const long level_cells = mesh.tree().patches_at_level(loc.level)[d] * s.n[d];

@@ -27,6 +27,8 @@ class Forest {
 
   virtual int dim() const = 0;
   virtual int max_level() const = 0;
+  // Patches per direction on `level`'s grid (root patches times 2^level; 1 beyond dim).
+  virtual std::array<long, 3> patches_at_level(int level) const = 0;
   // Leaves; global ids are 0 .. size()-1 in Morton order.
   virtual int size() const = 0;
   virtual const LogicalLocation& leaf(int gid) const = 0;

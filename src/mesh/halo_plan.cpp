@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "core/error.hpp"
+#include "mesh/weighted_partition.hpp"
 
 namespace pbxshock {
 
@@ -34,10 +35,10 @@ int ghost_layer(const PatchShape& s, const int idx[3]) {
 }
 
 // Calls f(dst_cell, source) for every ghost cell of patch gid, in a fixed order.
-void for_each_ghost(const Quadtree& tree, const PatchShape& s, const BoundaryConditions& bc, int gid,
+void for_each_ghost(const Forest& tree, const PatchShape& s, const BoundaryConditions& bc, int gid,
                     const std::function<void(int, const GhostSource&)>& f) {
-  const auto& node = tree.node(gid);
-  const auto npatch = tree.patches_at_level(node.loc.level);
+  const LogicalLocation& loc = tree.leaf(gid);
+  const auto npatch = tree.patches_at_level(loc.level);
   for (int k = 0; k < s.total(2); ++k)
     for (int j = 0; j < s.total(1); ++j)
       for (int i = 0; i < s.total(0); ++i) {
@@ -49,7 +50,7 @@ void for_each_ghost(const Quadtree& tree, const PatchShape& s, const BoundaryCon
         int ops = 0;
         for (int d = 0; d < 3; ++d) {
           const long ncell = npatch[d] * s.n[d];
-          g[d] = node.loc.lx[d] * s.n[d] + (idx[d] - s.ng[d]);
+          g[d] = loc.lx[d] * s.n[d] + (idx[d] - s.ng[d]);
           if (g[d] >= 0 && g[d] < ncell) continue;
           const int side = 2 * d + (g[d] < 0 ? 0 : 1);
           switch (bc.kind[side]) {
@@ -69,7 +70,7 @@ void for_each_ghost(const Quadtree& tree, const PatchShape& s, const BoundaryCon
               break;
           }
         }
-        LogicalLocation src_loc = node.loc;
+        LogicalLocation src_loc = loc;
         int local[3];
         for (int d = 0; d < 3; ++d) {
           src_loc.lx[d] = g[d] / s.n[d];
@@ -83,21 +84,20 @@ void for_each_ghost(const Quadtree& tree, const PatchShape& s, const BoundaryCon
 
 }  // namespace
 
-HaloPlan build_halo_plan(const Quadtree& tree, const PatchShape& shape, const BoundaryConditions& bc,
-                         int rank, const VarLayout& vars) {
+HaloPlan build_halo_plan(const Forest& tree, const std::vector<int>& partition, const PatchShape& shape,
+                         const BoundaryConditions& bc, int rank, const VarLayout& vars) {
   const int nvar = vars.nvar;
+  const int nranks = int(partition.size()) - 1;
+  // Local patch index of each gid this rank owns (its gids are one contiguous range).
   std::vector<int> local_index(tree.size(), -1);
-  {
-    const auto mine = tree.owned_by(rank);
-    for (size_t n = 0; n < mine.size(); ++n) local_index[mine[n]] = int(n);
-  }
+  for (int g = partition[rank]; g < partition[rank + 1]; ++g) local_index[g] = g - partition[rank];
   // Receives: this rank's ghost cells, grouped by the rank that owns their source.
   std::vector<std::array<int, ghost_col::count>> entries;
   std::vector<bool> in_stencil;  // per entry: within stencil_ghost_layers of the interior
   std::map<int, std::vector<size_t>> remote_entries;  // source rank -> entry indices
-  for (int gid : tree.owned_by(rank))
+  for (int gid = partition[rank]; gid < partition[rank + 1]; ++gid)
     for_each_ghost(tree, shape, bc, gid, [&](int dst_cell, const GhostSource& g) {
-      const int owner = tree.node(g.src_gid).owner;
+      const int owner = owner_of(partition, g.src_gid);
       std::array<int, ghost_col::count> e{local_index[gid], dst_cell, remote_source, 0, g.ops};
       if (owner == rank) {
         e[ghost_col::src_patch] = local_index[g.src_gid];
@@ -128,14 +128,12 @@ HaloPlan build_halo_plan(const Quadtree& tree, const PatchShape& shape, const Bo
   }
   // Sends: the cells of ours that other ranks' ghosts read, in their receive order.
   std::vector<std::array<int, 2>> sends;
-  int nranks = 1;
-  for (int g = 0; g < tree.size(); ++g) nranks = std::max(nranks, tree.node(g).owner + 1);
   for (int peer = 0; peer < nranks; ++peer) {
     if (peer == rank) continue;
     const long first = long(sends.size());
-    for (int gid : tree.owned_by(peer))
+    for (int gid = partition[peer]; gid < partition[peer + 1]; ++gid)
       for_each_ghost(tree, shape, bc, gid, [&](int, const GhostSource& g) {
-        if (tree.node(g.src_gid).owner == rank) sends.push_back({local_index[g.src_gid], g.src_cell});
+        if (owner_of(partition, g.src_gid) == rank) sends.push_back({local_index[g.src_gid], g.src_cell});
       });
     if (long(sends.size()) > first) plan.sends.push_back(HaloPeer{peer, first, long(sends.size()) - first});
   }

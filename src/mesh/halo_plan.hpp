@@ -4,8 +4,9 @@
 
 namespace pbxshock {
 
-HaloPlan build_halo_plan(const Quadtree& tree, const PatchShape& shape, const BoundaryConditions& bc,
-                         int rank, const VarLayout& vars);
+// partition: nranks + 1 offsets over the gids (mesh/weighted_partition.hpp).
+HaloPlan build_halo_plan(const Forest& tree, const std::vector<int>& partition, const PatchShape& shape,
+                         const BoundaryConditions& bc, int rank, const VarLayout& vars);
 
 // Fills all ghost cells of `u`: packs and exchanges off-rank cells over MPI, then runs the
 // one ghost-fill kernel for on-rank copies, received cells and physical boundaries.

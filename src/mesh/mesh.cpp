@@ -1,9 +1,11 @@
-// Mesh construction: checks the patch tiling, builds the tree and this rank's patch geometry.
+// Mesh construction: checks the patch tiling, builds the forest, its block partition and this
+// rank's patch geometry.
 #include "mesh/mesh.hpp"
 
 #include "core/error.hpp"
 #include "core/variables.hpp"
 #include "mesh/halo_plan.hpp"
+#include "mesh/weighted_partition.hpp"
 
 namespace pbxshock {
 
@@ -29,9 +31,11 @@ Mesh::Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nra
     : spec_(spec),
       bc_(bc),
       shape_(make_shape(spec)),
-      tree_(spec.dim, root_patches(spec), {bc.periodic(0), bc.periodic(1), bc.periodic(2)}, nranks),
+      tree_(spec.dim, root_patches(spec), {bc.periodic(0), bc.periodic(1), bc.periodic(2)}, 0),
+      // Equal weights: the block partition floor(gid * nranks / patches) in Morton order.
+      partition_(partition_by_weight(std::vector<double>(tree_.size(), 1.0), nranks)),
       rank_(rank) {
-  local_gids_ = tree_.owned_by(rank);
+  for (int g = partition_[rank]; g < partition_[rank + 1]; ++g) local_gids_.push_back(g);
   // Decided from the replicated tree, so every rank throws together (an input error is
   // collective: a rank-local one would leave the others waiting at the next barrier).
   if (tree_.size() < nranks)
@@ -43,7 +47,7 @@ Mesh::Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nra
   auto hdx = Kokkos::create_mirror_view(dx_);
   auto hvol = Kokkos::create_mirror_view(volume_);
   for (size_t lp = 0; lp < local_gids_.size(); ++lp) {
-    const auto& loc = tree_.node(local_gids_[lp]).loc;
+    const auto& loc = tree_.leaf(local_gids_[lp]);
     PatchGeometry g;
     double vol = 1;
     for (int d = 0; d < 3; ++d) {
@@ -58,7 +62,7 @@ Mesh::Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nra
   }
   Kokkos::deep_copy(dx_, hdx);
   Kokkos::deep_copy(volume_, hvol);
-  halo_ = build_halo_plan(tree_, shape_, bc, rank, vars);
+  halo_ = build_halo_plan(tree_, partition_, shape_, bc, rank, vars);
 }
 
 long Mesh::global_cells() const { return long(tree_.size()) * shape_.interior_cells(); }

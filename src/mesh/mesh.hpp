@@ -1,5 +1,6 @@
-// The mesh of one rank: the replicated quadtree, the patch shape, this rank's patches with
-// their geometry (mirrored to small device views), and the halo plan that fills ghosts.
+// The mesh of one rank: the replicated forest of patches (all on the root level for now), its
+// partition over ranks, the patch shape, this rank's patches with their geometry (mirrored to
+// small device views), and the halo plan that fills ghosts.
 #pragma once
 #include <array>
 #include <vector>
@@ -8,7 +9,7 @@
 #include "core/var_layout.hpp"
 #include "ghost/ghost_map.hpp"
 #include "mesh/boundary.hpp"
-#include "mesh/quadtree.hpp"
+#include "mesh/replicated_forest.hpp"
 
 namespace pbxshock {
 
@@ -43,7 +44,9 @@ class Mesh {
 
   const MeshSpec& spec() const { return spec_; }
   const PatchShape& shape() const { return shape_; }
-  const Quadtree& tree() const { return tree_; }
+  const Forest& tree() const { return tree_; }
+  // nranks + 1 offsets: rank r owns gids [partition()[r], partition()[r + 1]).
+  const std::vector<int>& partition() const { return partition_; }
   int rank() const { return rank_; }
   int num_local() const { return int(local_gids_.size()); }
   const std::vector<int>& local_gids() const { return local_gids_; }
@@ -59,7 +62,8 @@ class Mesh {
   MeshSpec spec_;
   BoundaryConditions bc_;
   PatchShape shape_;
-  Quadtree tree_;
+  ReplicatedForest tree_;
+  std::vector<int> partition_;
   int rank_;
   std::vector<int> local_gids_;
   std::vector<PatchGeometry> geometry_;

@@ -21,6 +21,7 @@ ReplicatedForest::ReplicatedForest(int dim, std::array<long, 3> root_patches, st
                                   std::to_string(max_level) + " times do not fit a Morton key along axis " +
                                   std::to_string(d));
   std::vector<LogicalLocation> leaves;
+  leaves.reserve(std::size_t(root_[0] * root_[1] * root_[2]));
   for (long z = 0; z < root_[2]; ++z)
     for (long y = 0; y < root_[1]; ++y)
       for (long x = 0; x < root_[0]; ++x) {

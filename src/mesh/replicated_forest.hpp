@@ -16,14 +16,13 @@ class ReplicatedForest : public Forest {
 
   int dim() const override { return dim_; }
   int max_level() const override { return max_level_; }
+  std::array<long, 3> patches_at_level(int level) const override;
   int size() const override { return int(leaves_.size()); }
   const LogicalLocation& leaf(int gid) const override { return leaves_[gid]; }
   int find(const LogicalLocation& loc) const override;
   std::vector<int> neighbours(int gid, std::array<int, 3> offset) const override;
   std::vector<LeafSource> adapt(const std::vector<int>& flags) override;
 
-  // Patches per direction on `level`'s grid.
-  std::array<long, 3> patches_at_level(int level) const;
   // True when every pair of touching leaves (faces, edges, corners) differs by <= 1 level.
   bool is_balanced() const;
 

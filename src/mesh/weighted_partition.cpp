@@ -1,6 +1,7 @@
 // The weighted prefix-sum partition of patches over ranks (mesh/weighted_partition.hpp).
 #include "mesh/weighted_partition.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -28,6 +29,10 @@ std::vector<int> partition_by_weight(const std::vector<double>& weights, int nra
     before += uniform ? 1.0 : weights[g];
   }
   return first;
+}
+
+int owner_of(const std::vector<int>& first, int gid) {
+  return int(std::upper_bound(first.begin(), first.end() - 1, gid) - first.begin()) - 1;
 }
 
 }  // namespace pbxshock

@@ -13,4 +13,8 @@ namespace pbxshock {
 // than a rank's share.
 std::vector<int> partition_by_weight(const std::vector<double>& weights, int nranks);
 
+// The rank that owns `gid` under the offsets `first` (the last rank whose range starts at or
+// before it).
+int owner_of(const std::vector<int>& first, int gid);
+
 }  // namespace pbxshock

@@ -9,7 +9,7 @@
 
 #include "core/variables.hpp"
 #include "ghost/ghost_map.hpp"
-#include "mesh/quadtree.hpp"
+#include "mesh/replicated_forest.hpp"
 #include "output/derived_fields.hpp"
 #include "stress/stress_rate.hpp"
 
@@ -17,9 +17,9 @@ namespace pbxshock {
 
 namespace {
 
-// std::map's red-black node: the four links and colour, then the value; malloc adds 8 bytes
-// and rounds to 16.
-double map_node_bytes(double value_bytes) { return std::ceil((32 + value_bytes + 8) / 16) * 16; }
+// std::unordered_map's node (libstdc++): the next link, the value and the cached hash; malloc
+// adds 8 bytes and rounds to 16. Each node also has about one 8-byte bucket slot.
+double hash_node_bytes(double value_bytes) { return std::ceil((8 + value_bytes + 8 + 8) / 16) * 16 + 8; }
 
 // Kokkos' allocation for a View: its span, and 128 bytes for an empty one (this Kokkos still
 // makes an allocation record for it; measured by the unit test's allocation callbacks).
@@ -95,9 +95,9 @@ MemoryEstimate estimate_memory(const MeshSpec& mesh, const MaterialModel& materi
   if (has_variable_viscosity(material)) view("cell viscosities", np * cells * real);
   view("output fields", np * nfields * cells * real);
 
-  // Mesh: the replicated tree (every rank holds every patch's node and its map entry), this
-  // rank's patch list and geometry, and the halo plan (one ghost-map entry per ghost cell).
-  host("patch tree", e.patches * (sizeof(PatchNode) + map_node_bytes(sizeof(std::pair<const LogicalLocation, int>))));
+  // Mesh: the replicated forest (every rank holds every patch's location and its hash entry),
+  // this rank's patch list and geometry, and the halo plan (one ghost-map entry per ghost cell).
+  host("patch tree", e.patches * (sizeof(LogicalLocation) + hash_node_bytes(sizeof(std::pair<const LogicalLocation, int>))));
   host("patch geometry", np * (sizeof(int) + sizeof(PatchGeometry)));
   view("patch geometry views", view_bytes(np * 3 * real) + view_bytes(np * real));  // dx and the cell volume
   const double entries = np * ghosts;

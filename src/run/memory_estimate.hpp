@@ -40,7 +40,7 @@ MemoryEstimate estimate_memory(const MeshSpec& mesh, const MaterialModel& materi
 
 // Patches in the mesh, as a double (a too-large mesh can exceed any integer type's range).
 double mesh_patches(const MeshSpec& mesh);
-// Patches the block partition of Quadtree gives `rank` (owner = floor(gid * nranks / total)).
+// Patches the mesh's block partition gives `rank` (owner = floor(gid * nranks / total)).
 long patches_of_rank(long total_patches, int nranks, int rank);
 // The peak bytes of each rank summed over the run.
 double estimate_total_memory(const MeshSpec& mesh, const MaterialModel& material, const std::vector<ProbeSpec>& probes,
