@@ -35,7 +35,7 @@ struct reduction_identity<pbxshock::detail::ChemistryTally> {
 namespace pbxshock {
 
 ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const Pack5& u, Real dt, const Pack5& phi,
-                          int material) {
+                          int material, const PatchSubstepView& patch_substeps) {
   ChemistryStepReport rep;
   if (!m.reactive || dt <= 0) return rep;
   const VarLayout v = m.vars;
@@ -43,6 +43,7 @@ ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const
   using detail::ChemistryTally;
   ChemistryTally total;
   const Real T_frozen = frozen_temperature(m.tarver, dt);
+  const bool count_per_patch = patch_substeps.extent(0) > 0;
   par_reduce_dynamic(  // a hot spot costs thousands of times a cold cell
       "chemistry", interior_box(int(u.extent(0)), shape),
       KOKKOS_LAMBDA(int p, int k, int j, int i, ChemistryTally& t) {
@@ -55,6 +56,9 @@ ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const
         const ChemistryResult r = integrate_chemistry(m.tarver, m.thermal, m.chemistry, Y, e_th, dt, T_frozen);
         const int used = r.substeps + r.rejected;
         if (used > t.most) t.most = used;
+        // Frozen cells use none; the atomic is paid only where a cell integrated, next to
+        // which it costs nothing.
+        if (count_per_patch && used > 0) Kokkos::atomic_add(&patch_substeps(p), long(used));
         if (!r.ok) {
           t.failed += 1;
           const long flat = ((long(p) * nk + k) * nj + j) * ni + i;

@@ -91,6 +91,7 @@ MemoryEstimate estimate_memory(const MeshSpec& mesh, const MaterialModel& materi
   view("levelset", np * 1 * cells * real);
   view("RK3 stages", 2 * np * nvar * cells * real);
   if (needs_temperature(material)) view("cell temperatures", np * cells * real);
+  if (material.reactive) view("patch chemistry substeps", np * sizeof(long));
   if (material.conduction) view("cell conductivities", np * cells * real);
   if (has_variable_viscosity(material)) view("cell viscosities", np * cells * real);
   view("output fields", np * nfields * cells * real);

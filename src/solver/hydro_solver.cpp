@@ -50,6 +50,7 @@ HydroSolver::HydroSolver(Mesh& mesh, const MaterialModel& material, const Scheme
   if (material.conduction) conductivity_ = Pack4("cell_conductivity", np, s.total(2), s.total(1), s.total(0));
   if (has_variable_viscosity(material))
     viscosity_ = Pack4("cell_viscosity", np, s.total(2), s.total(1), s.total(0));
+  if (material.reactive) patch_substeps_ = PatchSubstepView("patch_chemistry_substeps", np);
   const BoundaryConditions& bc = mesh.boundaries();
   inflow_rate_ = piston_inflow_rate(bc.inflow_density, bc.inflow_energy);
 }
@@ -156,11 +157,17 @@ void HydroSolver::stage(int s, double dt) {
 
 void HydroSolver::react(double dt, const Pack5& phi, int material) {
   if (!material_.reactive) return;
-  const ChemistryStepReport r = pbxshock::react(material_, mesh_.shape(), conserved(), dt, phi, material);
+  const ChemistryStepReport r = pbxshock::react(material_, mesh_.shape(), conserved(), dt, phi, material, patch_substeps_);
   long failed = r.failed_cells, any = 0;
   MPI_Allreduce(&failed, &any, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
   chemistry_substeps_ = std::max(chemistry_substeps_, r.most_substeps);
   if (any > 0) report_chemistry_failure(r, dt);
+}
+
+std::vector<long> HydroSolver::patch_chemistry_substeps() const {
+  std::vector<long> out(patch_substeps_.extent(0));
+  Kokkos::deep_copy(Kokkos::View<long*, Kokkos::HostSpace, Kokkos::MemoryUnmanaged>(out.data(), out.size()), patch_substeps_);
+  return out;
 }
 
 std::string HydroSolver::cell_location(int p, int k, int j, int i) const {

@@ -4,7 +4,9 @@
 // global stable time step.
 #pragma once
 #include <array>
+#include <vector>
 
+#include "chemistry/chemistry_step.hpp"
 #include "flux/split_flux_divergence.hpp"
 #include "material/material.hpp"
 #include "mesh/mesh.hpp"
@@ -54,6 +56,10 @@ class HydroSolver {
   const PatchSet& active_patches() const { return active_; }
   // Largest RKF45 substep count of any cell in the last step (0 without chemistry).
   int chemistry_substeps() const { return chemistry_substeps_; }
+  // Per local patch: the RKF45 substeps (accepted + rejected) of its cells since the run
+  // began, the measured chemistry cost a load balance weighs patches by (empty without
+  // chemistry).
+  std::vector<long> patch_chemistry_substeps() const;
 
  private:
   void compute_rate(const Pack5& u, double dt);
@@ -77,6 +83,7 @@ class HydroSolver {
   Pack4 conductivity_;  // cell conductivities k(T, Y) when the model conducts
   Pack4 viscosity_;    // cell viscosities where they vary (the melt switch); else empty
   int chemistry_substeps_ = 0;
+  PatchSubstepView patch_substeps_;  // (local patch), only with chemistry
   PatchSet active_;
 };
 
