@@ -124,15 +124,18 @@ static void BM_TarverRkf45(benchmark::State& state) {
   ic.state[0].T = double(state.range(0));
   auto pr = bench::make_problem(512, 32, hmx(true, false), ic, 1e-3);
   long substeps = 0;
+  // Second arg 1: with the per-patch cost count, as the solver calls it; 0: without.
+  PatchSubstepView patch_substeps("patch_substeps", state.range(1) ? pr.mesh->num_local() : 0);
   for (auto _ : state) {
-    const ChemistryStepReport r = react(pr.material, pr.mesh->shape(), pr.solver->conserved(), 5e-12);
+    const ChemistryStepReport r =
+        react(pr.material, pr.mesh->shape(), pr.solver->conserved(), 5e-12, Pack5(), -1, patch_substeps);
     substeps = r.most_substeps;
     Kokkos::fence();
   }
   state.counters["cells_per_s"] = benchmark::Counter(double(pr.cells()) * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["substeps"] = double(substeps);
 }
-BENCHMARK(BM_TarverRkf45)->Arg(298)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TarverRkf45)->Args({298, 1})->Args({1000, 1})->Args({1000, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 static void BM_HmxStep(benchmark::State& state) {
   // The whole step: chemistry dt/2, RK3 with stress sources and radial return, chemistry dt/2.

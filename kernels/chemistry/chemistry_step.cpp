@@ -1,6 +1,8 @@
 // Kernel of the chemistry sub-step.
 #include "chemistry/chemistry_step.hpp"
 
+#include <Kokkos_ScatterView.hpp>
+
 #include "core/par_for.hpp"
 
 namespace pbxshock {
@@ -44,6 +46,11 @@ ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const
   ChemistryTally total;
   const Real T_frozen = frozen_temperature(m.tarver, dt);
   const bool count_per_patch = patch_substeps.extent(0) > 0;
+  // Every cell of a patch adds to one counter: an atomic per cell slowed the kernel by 8 %
+  // where each cell takes one substep (BM_TarverRkf45/1000). A ScatterView gives each OpenMP
+  // thread its own copy, summed at the end (and falls back to atomics on a GPU).
+  Kokkos::Experimental::ScatterView<long*, Layout, ExecSpace> substeps_by_patch(
+      count_per_patch ? patch_substeps : PatchSubstepView("patch_substeps_unused", 0));
   par_reduce_dynamic(  // a hot spot costs thousands of times a cold cell
       "chemistry", interior_box(int(u.extent(0)), shape),
       KOKKOS_LAMBDA(int p, int k, int j, int i, ChemistryTally& t) {
@@ -56,9 +63,7 @@ ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const
         const ChemistryResult r = integrate_chemistry(m.tarver, m.thermal, m.chemistry, Y, e_th, dt, T_frozen);
         const int used = r.substeps + r.rejected;
         if (used > t.most) t.most = used;
-        // Frozen cells use none; the atomic is paid only where a cell integrated, next to
-        // which it costs nothing.
-        if (count_per_patch && used > 0) Kokkos::atomic_add(&patch_substeps(p), long(used));
+        if (count_per_patch && used > 0) substeps_by_patch.access()(p) += long(used);
         if (!r.ok) {
           t.failed += 1;
           const long flat = ((long(p) * nk + k) * nj + j) * ni + i;
@@ -70,6 +75,10 @@ ChemistryStepReport react(const MaterialModel& m, const PatchShape& shape, const
         u(p, cons::energy, k, j, i) += rho * (e_th - e_th0);
       },
       Kokkos::Sum<ChemistryTally>(total));
+  if (count_per_patch) {
+    PatchSubstepView sum_into = patch_substeps;  // contribute() takes a non-const handle
+    Kokkos::Experimental::contribute(sum_into, substeps_by_patch);
+  }
   rep.failed_cells = total.failed;
   rep.first_failed = total.first;
   rep.most_substeps = total.most;
