@@ -125,6 +125,10 @@ if(PBX_SANITIZE)
   # a run under `ulimit -v` cannot start at all: the failed-allocation test runs in the Serial
   # and OpenMP flavours only.
   list(REMOVE_ITEM PBX_ROBUST_SCRIPTS setup_out_of_memory)
+  # Random SIGKILLs and restarts, 128 s alone under ASan (it runs at PROCESSORS 2): the restart
+  # path's memory use is checked there by Restart.* and MultiMaterialRun.RestartContinuesBitForBit,
+  # and the kill-and-restart behaviour by the Serial and OpenMP flavours.
+  list(REMOVE_ITEM PBX_ROBUST_SCRIPTS kill_restart)
 endif()
 foreach(script IN LISTS PBX_ROBUST_SCRIPTS)
   add_test(NAME robust.${script} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/${script}.sh
@@ -133,7 +137,10 @@ foreach(script IN LISTS PBX_ROBUST_SCRIPTS)
   set_tests_properties(robust.${script} PROPERTIES TIMEOUT 300 ENVIRONMENT "${PBX_TEST_ENV}" SKIP_RETURN_CODE 77)
 endforeach()
 # These run 2 ranks (or kill and restart runs on a timer): under `ctest -j2` they run alone.
-set_tests_properties(robust.mpi2_failures robust.kill_restart PROPERTIES PROCESSORS 2)
+set_tests_properties(robust.mpi2_failures PROPERTIES PROCESSORS 2)
+if(NOT PBX_SANITIZE)
+  set_tests_properties(robust.kill_restart PROPERTIES PROCESSORS 2)
+endif()
 # The estimate against the allocations of a rank holding half the patches, and the rest of
 # test_preflight/test_io_failure, on 2 ranks.
 add_test(NAME mpi2.preflight_tests COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock_tests>

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "sanitizer_skip.hpp"
 #include "exact_riemann.hpp"
 #include "run_helpers.hpp"
 
@@ -75,6 +76,7 @@ TEST(Boundaries, PistonAndReflectingWallMatchRankineHugoniot) {
 }
 
 TEST(Boundaries, SodAlongZIn3D) {
+  PBX_SKIP_UNDER_ASAN("4 x 4 x 400 cells to t = 0.2 in 3D, 109 s under ASan; 3D kernels run there in Maxwell.ShearRampReproducesTheSeriesInEveryPlaneIn3D");
   // 4 x 4 x 400 cells, outflow on the sides: every column is a Sod tube along z.
   const auto deck = testing_helpers::small_deck("sod_3d")
                         .set("Time/end_time", 0.2)

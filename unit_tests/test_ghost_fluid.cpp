@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "sanitizer_skip.hpp"
 #include "core/variables.hpp"
 #include "ic/set_initial_state.hpp"
 #include "run/piston_inflow.hpp"
@@ -355,6 +356,7 @@ bool identical(const std::vector<Sample>& a, const std::vector<Sample>& b) {
 // partition. Two cases: the gas-water tube (exact Riemann solves, shortened to 60 us) and the
 // elastic wave onto Estane (the acoustic path of a solid, shortened to half its run).
 TEST(GhostFluid, RankAndPatchCountsDoNotChangeTheResult) {
+  PBX_SKIP_UNDER_ASAN("99 s under ASan; cross.three_phase_run_mpi2 runs a three-phase deck on 2 ranks there");
   const Gas water{1000, 1e9, 4.4, 6e8}, air{50, 1e5, 1.4, 0};
   Tube gas;
   gas.t_end = 6e-5;
