@@ -11,13 +11,23 @@
 
 using namespace pbxshock;
 
+namespace {
+
+// A 2D mesh of cells_x x cells_y cells in square patches of `patch` cells.
+MeshSpec mesh_2d(long cells_x, long cells_y, int patch) {
+  MeshSpec m;
+  m.dim = 2;
+  m.cells = {cells_x, cells_y, 1};
+  m.patch_cells = {patch, patch, 1};
+  return m;
+}
+
+}  // namespace
+
 TEST(Mesh, PatchesSplitOverRanksInMortonBlocks) {
   // 4 x 2 patches over 3 ranks: gids follow the Z curve, (0,0) (1,0) (0,1) (1,1) (2,0) (3,0)
   // (2,1) (3,1), and rank r owns gids floor(g * 3 / 8) == r: 0-2, 3-5, 6-7.
-  MeshSpec m;
-  m.dim = 2;
-  m.cells = {16, 8, 1};
-  m.patch_cells = {4, 4, 1};
+  MeshSpec m = mesh_2d(16, 8, 4);
   BoundaryConditions bc;
   const long z_order[8][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}, {2, 0}, {3, 0}, {2, 1}, {3, 1}};
   const std::vector<int> first{0, 3, 6, 8};
@@ -39,10 +49,7 @@ TEST(Mesh, PatchesSplitOverRanksInMortonBlocks) {
 
 TEST(HaloPlan, EveryGhostCellOnceWithTheRightOps) {
   // 2 x 2 patches of 4 x 4 cells, 3 ghosts: each patch has 10 x 10 - 4 x 4 = 84 ghost cells.
-  MeshSpec m;
-  m.dim = 2;
-  m.cells = {8, 8, 1};
-  m.patch_cells = {4, 4, 1};
+  MeshSpec m = mesh_2d(8, 8, 4);
   BoundaryConditions bc;
   bc.kind[0] = BoundaryKind::reflecting;  // x_low
   bc.kind[3] = BoundaryKind::piston;      // y_high
@@ -83,10 +90,7 @@ TEST(HaloPlan, StencilLayersFillFirstAndAlone) {
   // 2 x 2 periodic patches of 8 x 8 cells with the ghost-fluid method's 6 ghost layers: each
   // patch has 20 x 20 - 8 x 8 = 336 ghost cells, 14 x 14 - 8 x 8 = 132 of them within 3 of
   // the interior (the stencil layers; corners by the larger of the two distances).
-  MeshSpec m;
-  m.dim = 2;
-  m.cells = {16, 16, 1};
-  m.patch_cells = {8, 8, 1};
+  MeshSpec m = mesh_2d(16, 16, 8);
   m.ghost_layers = 6;
   BoundaryConditions bc;
   for (int side = 0; side < 4; ++side) bc.kind[side] = BoundaryKind::periodic;

@@ -10,9 +10,6 @@ namespace pbxshock {
 struct LogicalLocation {
   int level = 0;
   std::array<long, 3> lx{0, 0, 0};
-  bool operator<(const LogicalLocation& o) const {
-    return level != o.level ? level < o.level : lx < o.lx;
-  }
   bool operator==(const LogicalLocation& o) const { return level == o.level && lx == o.lx; }
   bool operator!=(const LogicalLocation& o) const { return !(*this == o); }
 };

@@ -15,8 +15,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/error.hpp"
-
 namespace pbxshock {
 
 namespace {
