@@ -22,12 +22,29 @@ constexpr int piston_mask = 7 << piston_shift;
 // traction after the fill (ghost/free_surface_ghosts.hpp; the fill itself copies).
 constexpr int free_surface_shift = 6;
 constexpr int free_surface_mask = 7 << free_surface_shift;
+// Bit 9: the source is the mean of the 2^dim finer cells whose lowest corner is src_cell
+// (fine-to-coarse restriction; a remote source was restricted by its sender).
+constexpr int restrict_source = 1 << 9;
+// Bit 10: the destination is slot dst_cell of the coarse buffer, not a cell of the pack.
+constexpr int to_coarse_buffer = 1 << 10;
 }  // namespace ghost_op
 
 // Column layout of GhostMap::entries.
 namespace ghost_col {
 constexpr int dst_patch = 0, dst_cell = 1, src_patch = 2, src_cell = 3, ops = 4, count = 5;
 }
+
+// Column layout of GhostMap::prolongations: a ghost cell of a finer patch whose source lies
+// in a coarser one. Its value is prolonged from coarse-buffer slots (the parent cell, then its
+// neighbours below and above along x, y, z; the parent's own slot beyond dim); child holds
+// the cell's position in its parent, bit d set for the upper half along d. dst_patch,
+// dst_cell and ops sit in the same columns as in ghost_col, so passes over ghost entries
+// (the free-surface release) read both tables alike.
+namespace prolong_col {
+constexpr int dst_patch = 0, dst_cell = 1, parent = 2, child = 3, ops = 4, below = 5, count = 11;
+KOKKOS_INLINE_FUNCTION constexpr int below_slot(int d) { return below + 2 * d; }
+KOKKOS_INLINE_FUNCTION constexpr int above_slot(int d) { return below + 2 * d + 1; }
+}  // namespace prolong_col
 
 // src_patch == remote_source: the value was received from another rank and sits in
 // recv_buffer at slot src_cell (nvar consecutive values per slot).
@@ -40,10 +57,19 @@ enum class GhostLayers { all, stencil };
 constexpr int stencil_ghost_layers = eno3_ghosts;
 
 struct GhostMap {
-  // (n, ghost_col::count); cells are flat (k, j, i) offsets. The entries of the stencil layers
-  // come first (patch by patch), then the deeper ones (patch by patch).
+  // (n, ghost_col::count); cells are flat (k, j, i) offsets. The coarse-buffer entries come
+  // first (every fill runs them), then the entries of the stencil layers (patch by patch),
+  // then the deeper ones (patch by patch).
   IntView2 entries;
-  long stencil_entries = 0;  // how many of the first entries lie in the stencil layers
+  long stencil_entries = 0;  // how many of the first entries a stencil-layer fill runs
+  // On a refined mesh: (n, prolong_col::count), the stencil layers' first, and how many of
+  // them those are. Run after `entries`, from the coarse buffer they filled.
+  IntView2 prolongations;
+  long stencil_prolongations = 0;
+  // The coarse cells that prolongation reads, vars.nvar values per slot: the coarser
+  // neighbours' cells (copied), this rank's or a finer neighbour's cells restricted, each
+  // mapped through the physical boundaries first.
+  RealView1 coarse_buffer;
   RealView1 side_velocity;   // (6): inflow normal velocity of each side's piston
   // (12): per side, the density and specific internal energy a piston pushes in; density 0
   // keeps the interior's (zero gradient).
@@ -53,9 +79,16 @@ struct GhostMap {
   VarLayout vars;
   long size() const { return long(entries.extent(0)); }
   long size(GhostLayers layers) const { return layers == GhostLayers::all ? size() : stencil_entries; }
+  long prolongation_count(GhostLayers layers) const {
+    return layers == GhostLayers::all ? long(prolongations.extent(0)) : stencil_prolongations;
+  }
 };
 
-// Fills every ghost cell of `u` (patch, var, k, j, i) from the map (after any receive).
+// Fills every ghost cell of `u` (patch, var, k, j, i) from the map (after any receive): the
+// entries (copies, restrictions, boundaries; the coarse buffer), then the prolongations.
+// A state pack's prolongation is minmod-limited; a pack of scalar fields (levelsets, fewer
+// variables than a state) takes the central slope, unlimited, which keeps a signed distance
+// smooth (coarse_fine_ops.hpp).
 // vars: the pack's layout, whose shear stresses a wall flips. only_patches, when given: per
 // local patch, nonzero where its ghost cells are to be filled; the others are left as they are.
 // layers: GhostLayers::stencil leaves the deeper layers as they are. deep_patches, when given
@@ -64,8 +97,9 @@ struct GhostMap {
 void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& vars, const IntView1& only_patches = IntView1(),
                  GhostLayers layers = GhostLayers::all, const IntView1& deep_patches = IntView1());
 
-// Copies the cells other ranks need into `send_buffer`: send_entries is (n, 2) with the local
-// source patch and flat cell; nvar consecutive values per entry.
+// Copies the cells other ranks need into `send_buffer`: send_entries is (n, 3) with the local
+// source patch, flat cell and whether to send the restriction of the 2^dim cells from there
+// (nonzero) instead; nvar consecutive values per entry.
 void pack_halo_sends(const IntView2& send_entries, const Pack5& u, const RealView1& send_buffer);
 
 }  // namespace pbxshock

@@ -1,6 +1,9 @@
 // Mesh construction: checks the patch tiling, builds the forest, its block partition and this
-// rank's patch geometry.
+// rank's patch geometry and halo plan; rebuilds the last two for a new partition.
 #include "mesh/mesh.hpp"
+
+#include <stdexcept>
+#include <utility>
 
 #include "core/error.hpp"
 #include "core/variables.hpp"
@@ -28,20 +31,51 @@ std::array<long, 3> root_patches(const MeshSpec& m) {
 }  // namespace
 
 Mesh::Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nranks, const VarLayout& vars)
+    : Mesh(spec, bc, rank, nranks, vars,
+           ReplicatedForest(spec.dim, root_patches(spec), {bc.periodic(0), bc.periodic(1), bc.periodic(2)}, 0)) {}
+
+Mesh::Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nranks, const VarLayout& vars,
+           ReplicatedForest tree)
     : spec_(spec),
       bc_(bc),
       shape_(make_shape(spec)),
-      tree_(spec.dim, root_patches(spec), {bc.periodic(0), bc.periodic(1), bc.periodic(2)}, 0),
+      tree_(std::move(tree)),
       // Equal weights: the block partition floor(gid * nranks / patches) in Morton order.
       partition_(partition_by_weight(std::vector<double>(tree_.size(), 1.0), nranks)),
-      rank_(rank) {
-  for (int g = partition_[rank]; g < partition_[rank + 1]; ++g) local_gids_.push_back(g);
+      rank_(rank),
+      vars_(vars) {
+  if (tree_.dim() != spec.dim || tree_.patches_at_level(0) != root_patches(spec))
+    throw std::logic_error("Mesh: the forest's root grid is not the spec's");
+  // A ghost band reaches ng cells of its own level; across a coarse-fine face those must lie
+  // in the finer neighbour itself (n/2 cells of the coarse level), or the ghost map would
+  // need leaves two levels apart.
+  if (tree_.max_level() > 0)
+    for (int d = 0; d < spec.dim; ++d)
+      if (shape_.n[d] % 2 != 0 || shape_.n[d] < 2 * shape_.ng[d])
+        throw InputError("Mesh: refinement needs an even number of cells per patch along each axis, at least twice its " +
+                         std::to_string(shape_.ng[d]) + " ghost layers; the patches have " + std::to_string(shape_.n[d]) +
+                         " along axis " + std::to_string(d));
   // Decided from the replicated tree, so every rank throws together (an input error is
   // collective: a rank-local one would leave the others waiting at the next barrier).
   if (tree_.size() < nranks)
     throw InputError("Mesh: " + std::to_string(tree_.size()) + " patches for " + std::to_string(nranks) +
                      " ranks leave a rank without a patch; use fewer ranks or smaller patches");
-  if (local_gids_.empty()) throw RunError("Mesh: the partition left rank " + std::to_string(rank) + " without a patch");
+  build_local_patches();
+}
+
+void Mesh::repartition(const std::vector<int>& partition) {
+  if (partition.size() != partition_.size() || partition.front() != 0 || partition.back() != tree_.size())
+    throw std::logic_error("Mesh::repartition: not a partition of this mesh's patches over its ranks");
+  partition_ = partition;
+  build_local_patches();
+}
+
+void Mesh::build_local_patches() {
+  local_gids_.clear();
+  geometry_.clear();
+  for (int g = partition_[rank_]; g < partition_[rank_ + 1]; ++g) local_gids_.push_back(g);
+  // A weighted partition may leave a rank empty (one patch dearer than a rank's share):
+  // its views then have no patches, and its kernels no work.
   dx_ = RealView2("patch_dx", local_gids_.size(), 3);
   volume_ = RealView1("patch_cell_volume", local_gids_.size());
   auto hdx = Kokkos::create_mirror_view(dx_);
@@ -52,17 +86,17 @@ Mesh::Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nra
     double vol = 1;
     for (int d = 0; d < 3; ++d) {
       const long level_cells = tree_.patches_at_level(loc.level)[d] * shape_.n[d];
-      g.dx[d] = (spec.hi[d] - spec.lo[d]) / double(level_cells);
-      g.x0[d] = spec.lo[d] + loc.lx[d] * shape_.n[d] * g.dx[d];
+      g.dx[d] = (spec_.hi[d] - spec_.lo[d]) / double(level_cells);
+      g.x0[d] = spec_.lo[d] + loc.lx[d] * shape_.n[d] * g.dx[d];
       hdx(lp, d) = g.dx[d];
-      if (d < spec.dim) vol *= g.dx[d];
+      if (d < spec_.dim) vol *= g.dx[d];
     }
     hvol(lp) = vol;
     geometry_.push_back(g);
   }
   Kokkos::deep_copy(dx_, hdx);
   Kokkos::deep_copy(volume_, hvol);
-  halo_ = build_halo_plan(tree_, partition_, shape_, bc, rank, vars);
+  halo_ = build_halo_plan(tree_, partition_, shape_, bc_, rank_, vars_);
 }
 
 long Mesh::global_cells() const { return long(tree_.size()) * shape_.interior_cells(); }

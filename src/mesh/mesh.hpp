@@ -1,4 +1,4 @@
-// The mesh of one rank: the replicated forest of patches (all on the root level for now), its
+// The mesh of one rank: the replicated forest of patches (on the root level unless given), its
 // partition over ranks, the patch shape, this rank's patches with their geometry (mirrored to
 // small device views), and the halo plan that fills ghosts.
 #pragma once
@@ -32,7 +32,7 @@ struct HaloPeer {
 
 struct HaloPlan {
   GhostMap map;
-  IntView2 send_entries;  // (n, 2): local patch, flat cell
+  IntView2 send_entries;  // (n, 3): local patch, flat cell, restrict (pack_halo_sends)
   RealView1 send_buffer;
   std::vector<HaloPeer> sends, recvs;
 };
@@ -40,7 +40,18 @@ struct HaloPlan {
 class Mesh {
  public:
   // vars: the layout of the state the halo exchange moves (its size and its stress components).
+  // Every patch on the root level.
   Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nranks, const VarLayout& vars = VarLayout());
+  // On a given forest, whose root grid must be the spec's (spec.cells / spec.patch_cells) and
+  // whose periodic directions the boundaries'; its leaves may lie on several levels, each
+  // finer one with half the cell size (the ghost map then restricts and prolongs).
+  Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nranks, const VarLayout& vars,
+       ReplicatedForest tree);
+
+  // Hands the patches out anew (nranks + 1 offsets over the gids, mesh/weighted_partition.hpp,
+  // the same on every rank): this rank's patch list, geometry and halo plan are rebuilt. The
+  // patch data must move with it (mesh/pack_redistribution.hpp does both).
+  void repartition(const std::vector<int>& partition);
 
   const MeshSpec& spec() const { return spec_; }
   const PatchShape& shape() const { return shape_; }
@@ -69,7 +80,11 @@ class Mesh {
   std::vector<PatchGeometry> geometry_;
   RealView2 dx_;
   RealView1 volume_;
+  VarLayout vars_;
   HaloPlan halo_;
+
+  // This rank's patch list, geometry and halo plan, from tree_ and partition_.
+  void build_local_patches();
 };
 
 }  // namespace pbxshock

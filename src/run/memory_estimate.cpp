@@ -102,9 +102,12 @@ MemoryEstimate estimate_memory(const MeshSpec& mesh, const MaterialModel& materi
   host("patch geometry", np * (sizeof(int) + sizeof(PatchGeometry)));
   view("patch geometry views", view_bytes(np * 3 * real) + view_bytes(np * real));  // dx and the cell volume
   const double entries = np * ghosts;
-  view("ghost map", view_bytes(entries * ghost_col::count * sizeof(int)) + view_bytes(6 * real) + view_bytes(12 * real));  // + piston velocities and inflow states
+  // + piston velocities and inflow states, and the prolongation table and coarse buffer of a
+  // refined mesh (empty on the uniform mesh every run has today).
+  view("ghost map", view_bytes(entries * ghost_col::count * sizeof(int)) + view_bytes(6 * real) + view_bytes(12 * real) +
+                        2 * view_bytes(0));
   const double remote = nranks > 1 ? entries : 0;  // upper bound
-  view("halo buffers", view_bytes(remote * 2 * sizeof(int)) + 2 * view_bytes(remote * nvar * real));
+  view("halo buffers", view_bytes(remote * 3 * sizeof(int)) + 2 * view_bytes(remote * nvar * real));
   // While the plan is built: its entry list on the host (vector growth may double it), the
   // patch index, and the remote bookkeeping.
   transient("halo plan construction",

@@ -1,0 +1,331 @@
+// Coarse-fine ghost cells on a refined forest (src/mesh/halo_plan.cpp, kernels/ghost/
+// ghost_fill.cpp). A linear field f = a + b x + c y (+ d z) must come back exactly in every
+// ghost cell whose sources lie in the domain, whatever the entry kind: a same-level copy, the
+// restriction of a finer neighbour (on this rank, or by the sender on another), or the
+// prolongation of a coarser one from the coarse buffer (itself copied and restricted). Exact,
+// because the mean of the children of a linear field is its value at the parent's centre, and
+// both prolongation slopes (minmod of two equal differences, or their mean) are the field's
+// gradient (kernels/amr/coarse_fine_ops.hpp). Runs on 1 rank in the suites and on 2 in
+// mpi2.physics_tests; every rank's counts are summed onto rank 0, which prints. Last, the
+// same mesh redistributed over the ranks (mesh/pack_redistribution.hpp): the patches arrive
+// with their data, and the rebuilt halo plan fills the ghosts as exactly.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include "core/error.hpp"
+#include "core/variables.hpp"
+#include "mesh/halo_plan.hpp"
+#include "mesh/mesh.hpp"
+#include "mesh/pack_redistribution.hpp"
+#include "mesh/weighted_partition.hpp"
+
+using namespace pbxshock;
+
+namespace {
+
+long sum_over_ranks(long x) {
+  long total = 0;
+  MPI_Allreduce(&x, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+  return total;
+}
+
+// A different linear field per variable, of order 1 to 10 on the unit box.
+double linear_field(int v, const double x[3]) { return 1.0 + v + (0.5 + v) * x[0] + (2.0 - 0.1 * v) * x[1] - 0.7 * x[2]; }
+
+// Refines, from the root grid, the leaves whose lower corner lies in [lo, hi) of the unit box,
+// then, one level further, those of them in [lo2, hi2) (2:1 balance refines around them).
+ReplicatedForest refined_forest(int dim, long root, double lo, double hi, double lo2, double hi2) {
+  const std::array<long, 3> roots{root, dim > 1 ? root : 1, dim > 2 ? root : 1};
+  ReplicatedForest tree(dim, roots, {false, false, false}, 2);
+  for (int round = 0; round < 2; ++round) {
+    const double a = round == 0 ? lo : lo2, b = round == 0 ? hi : hi2;
+    std::vector<int> flags(tree.size(), 0);
+    for (int g = 0; g < tree.size(); ++g) {
+      const LogicalLocation& loc = tree.leaf(g);
+      const double size = 1.0 / double(root << loc.level);
+      bool inside = loc.level == round;
+      for (int d = 0; d < dim; ++d) inside = inside && loc.lx[d] * size >= a && loc.lx[d] * size < b;
+      flags[g] = inside ? 1 : 0;
+    }
+    tree.adapt(flags);
+  }
+  return tree;
+}
+
+struct GhostCheck {
+  long checked = 0, wrong = 0, unfilled = 0;
+  double worst = 0;
+};
+
+using Field = std::function<double(int v, const double x[3])>;
+
+// Fills the interiors of an nv-variable pack with `field`, exchanges, and compares every
+// ghost cell: filled at all, and exact where its sources lie in the domain (at least 4 of its
+// patch's cells from every side but the `wall` side (-1: none), whose mirror images the field
+// matches: a prolonged cell reads coarse cells up to 3 away).
+GhostCheck check_ghosts(Mesh& mesh, int nv, const Field& field = linear_field, int wall = -1) {
+  const PatchShape& s = mesh.shape();
+  const int np = mesh.num_local();
+  Pack5 u("u", np, nv, s.total(2), s.total(1), s.total(0));
+  auto h = Kokkos::create_mirror_view(u);
+  const double sentinel = -1e300;
+  auto centre = [&](int lp, int k, int j, int i, double x[3]) {
+    const PatchGeometry& g = mesh.geometry(lp);
+    const int idx[3] = {i, j, k};
+    for (int d = 0; d < 3; ++d) x[d] = d < s.dim ? g.x0[d] + (idx[d] - s.ng[d] + 0.5) * g.dx[d] : 0.0;
+  };
+  auto interior = [&](int k, int j, int i) {
+    const int idx[3] = {i, j, k};
+    for (int d = 0; d < 3; ++d)
+      if (idx[d] < s.begin(d) || idx[d] >= s.end(d)) return false;
+    return true;
+  };
+  for (int lp = 0; lp < np; ++lp)
+    for (int k = 0; k < s.total(2); ++k)
+      for (int j = 0; j < s.total(1); ++j)
+        for (int i = 0; i < s.total(0); ++i) {
+          double x[3];
+          centre(lp, k, j, i, x);
+          for (int v = 0; v < nv; ++v) h(lp, v, k, j, i) = interior(k, j, i) ? field(v, x) : sentinel;
+        }
+  Kokkos::deep_copy(u, h);
+  exchange_halos(mesh.halo(), u);
+  Kokkos::deep_copy(h, u);
+  GhostCheck c;
+  for (int lp = 0; lp < np; ++lp)
+    for (int k = 0; k < s.total(2); ++k)
+      for (int j = 0; j < s.total(1); ++j)
+        for (int i = 0; i < s.total(0); ++i) {
+          if (interior(k, j, i)) continue;
+          double x[3];
+          centre(lp, k, j, i, x);
+          bool deep_inside = true;
+          for (int d = 0; d < s.dim; ++d) {
+            const double margin = 4 * mesh.geometry(lp).dx[d];
+            deep_inside = deep_inside && (x[d] > margin || wall == 2 * d) && (x[d] < 1.0 - margin || wall == 2 * d + 1);
+          }
+          for (int v = 0; v < nv; ++v) {
+            if (h(lp, v, k, j, i) == sentinel) ++c.unfilled;
+            if (!deep_inside) continue;
+            ++c.checked;
+            const double err = std::fabs(h(lp, v, k, j, i) - field(v, x));
+            c.worst = std::max(c.worst, err);
+            // Values of order 10 through a handful of additions: a few ulps.
+            if (err > 1e-13) ++c.wrong;
+          }
+        }
+  return c;
+}
+
+// How many entries of each kind this rank's plan holds.
+struct EntryKinds {
+  long copies = 0, restrictions = 0, coarse_buffer = 0, prolongations = 0, remote = 0, sent_restricted = 0;
+};
+
+EntryKinds entry_kinds(const HaloPlan& plan) {
+  EntryKinds k;
+  auto e = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plan.map.entries);
+  for (long n = 0; n < long(e.extent(0)); ++n) {
+    const int ops = e(n, ghost_col::ops);
+    if (ops & ghost_op::to_coarse_buffer) ++k.coarse_buffer;
+    else if (ops & ghost_op::restrict_source) ++k.restrictions;
+    else ++k.copies;
+    if (e(n, ghost_col::src_patch) == remote_source) ++k.remote;
+  }
+  k.prolongations = long(plan.map.prolongations.extent(0));
+  auto s = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plan.send_entries);
+  for (long n = 0; n < long(s.extent(0)); ++n) k.sent_restricted += s(n, 2) != 0;
+  return k;
+}
+
+void expect_exact_everywhere(Mesh& mesh, int nv, const Field& field = linear_field, int wall = -1) {
+  const GhostCheck c = check_ghosts(mesh, nv, field, wall);
+  EXPECT_EQ(sum_over_ranks(c.unfilled), 0) << "ghost values never written";
+  EXPECT_GT(sum_over_ranks(c.checked), 0);
+  EXPECT_EQ(sum_over_ranks(c.wrong), 0) << "worst error on this rank " << c.worst;
+}
+
+void expect_every_kind(const Mesh& mesh) {
+  int nranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  const EntryKinds k = entry_kinds(const_cast<Mesh&>(mesh).halo());
+  EXPECT_GT(sum_over_ranks(k.copies), 0);
+  EXPECT_GT(sum_over_ranks(k.restrictions), 0);
+  EXPECT_GT(sum_over_ranks(k.coarse_buffer), 0);
+  EXPECT_GT(sum_over_ranks(k.prolongations), 0);
+  if (nranks > 1) {
+    EXPECT_GT(sum_over_ranks(k.remote), 0);
+    EXPECT_GT(sum_over_ranks(k.sent_restricted), 0) << "no rank restricted on the sender";
+  }
+}
+
+}  // namespace
+
+TEST(CoarseFineGhosts, LinearFieldIsExactForEveryEntryKindIn2D) {
+  int rank = 0, nranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  // 4 x 4 root patches of 8 x 8 cells; the middle 2 x 2 refined, and one quarter of that
+  // again: three levels, with coarse-fine faces and corners on every side of the middle.
+  MeshSpec spec;
+  spec.dim = 2;
+  spec.cells = {32, 32, 1};
+  spec.patch_cells = {8, 8, 1};
+  ReplicatedForest tree = refined_forest(2, 4, 0.25, 0.75, 0.5, 0.625);
+  ASSERT_TRUE(tree.is_balanced());
+  int levels[3] = {0, 0, 0};
+  for (int g = 0; g < tree.size(); ++g) ++levels[tree.leaf(g).level];
+  ASSERT_GT(levels[2], 0);
+  const VarLayout state = make_layout(2, 1, true);  // a solid's state: stresses flip at walls
+  Mesh mesh(spec, BoundaryConditions(), rank, nranks, state, tree);
+  expect_every_kind(mesh);
+  // A state (minmod slopes) and a levelset-like scalar (central slopes).
+  expect_exact_everywhere(mesh, state.nvar);
+  expect_exact_everywhere(mesh, 1);
+}
+
+TEST(CoarseFineGhosts, DeepGhostBandOfTheGhostFluidMethodIsExactToo) {
+  // Six ghost layers (the ghost-fluid mesh's) on patches of 12, the narrowest a refined mesh
+  // allows: the prolonged band reaches 3 coarse cells out, and the layers beyond the stencil
+  // come after it in the map.
+  int rank = 0, nranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  MeshSpec spec;
+  spec.dim = 2;
+  spec.cells = {48, 48, 1};
+  spec.patch_cells = {12, 12, 1};
+  spec.ghost_layers = 6;
+  Mesh mesh(spec, BoundaryConditions(), rank, nranks, VarLayout(), refined_forest(2, 4, 0.25, 0.75, 0.5, 0.625));
+  expect_every_kind(mesh);
+  expect_exact_everywhere(mesh, cons::count);
+  EXPECT_LT(mesh.halo().map.stencil_prolongations, long(mesh.halo().map.prolongations.extent(0)));
+}
+
+TEST(CoarseFineGhosts, LinearFieldIsExactForEveryEntryKindIn3D) {
+  int rank = 0, nranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  // 4^3 root patches of 6^3 cells; the middle 2^3 refined once (two levels).
+  MeshSpec spec;
+  spec.dim = 3;
+  spec.cells = {24, 24, 24};
+  spec.patch_cells = {6, 6, 6};
+  Mesh mesh(spec, BoundaryConditions(), rank, nranks, VarLayout(), refined_forest(3, 4, 0.25, 0.75, 2.0, 2.0));
+  expect_every_kind(mesh);
+  expect_exact_everywhere(mesh, cons::count);
+}
+
+TEST(CoarseFineGhosts, RefinedMeshRefusesPatchesNarrowerThanTwoGhostBands) {
+  // 8 cells with the ghost-fluid method's 6 layers: a root patch's ghosts would reach past a
+  // finer neighbour into leaves two levels finer. And an odd count has no children.
+  MeshSpec spec;
+  spec.dim = 2;
+  spec.cells = {32, 32, 1};
+  spec.patch_cells = {8, 8, 1};
+  spec.ghost_layers = 6;
+  ReplicatedForest tree(2, {4, 4, 1}, {false, false, false}, 1);
+  EXPECT_THROW(Mesh(spec, BoundaryConditions(), 0, 1, VarLayout(), tree), InputError);
+  spec.ghost_layers = 0;
+  EXPECT_NO_THROW(Mesh(spec, BoundaryConditions(), 0, 1, VarLayout(), tree));
+  spec.cells = {28, 28, 1};
+  spec.patch_cells = {7, 7, 1};
+  EXPECT_THROW(Mesh(spec, BoundaryConditions(), 0, 1, VarLayout(), tree), InputError);
+}
+
+TEST(CoarseFineGhosts, CoarseBufferTakesTheWallsMirrorImage) {
+  // A reflecting wall at x = 0 cuts through the refined region, so the coarse buffers of the
+  // fine patches on the wall hold mirrored cells (momentum and shear flipped). Fields whose
+  // mirror image is themselves: a + c y for the variables a wall keeps, b x for the two it
+  // flips (x momentum, xy shear). Every ghost cell then comes back exact up to the wall.
+  int rank = 0, nranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  MeshSpec spec;
+  spec.dim = 2;
+  spec.cells = {32, 32, 1};
+  spec.patch_cells = {8, 8, 1};
+  BoundaryConditions bc;
+  bc.kind[0] = BoundaryKind::reflecting;
+  const VarLayout state = make_layout(2, 1, false);
+  ReplicatedForest tree(2, {4, 4, 1}, {false, false, false}, 1);
+  std::vector<int> flags(tree.size(), 0);
+  for (int g = 0; g < tree.size(); ++g) flags[g] = tree.leaf(g).lx[0] < 2 && tree.leaf(g).lx[1] >= 1 && tree.leaf(g).lx[1] < 3;
+  tree.adapt(flags);
+  Mesh mesh(spec, bc, rank, nranks, state, tree);
+  expect_every_kind(mesh);
+  const int flipped[2] = {cons::momentum(0), state.stress(0, 3)};
+  auto mirror_symmetric = [&](int v, const double x[3]) {
+    return v == flipped[0] || v == flipped[1] ? (1.5 + v) * x[0] : 1.0 + v + (2.0 - 0.1 * v) * x[1];
+  };
+  expect_exact_everywhere(mesh, state.nvar, mirror_symmetric, 0);
+}
+
+namespace {
+// A value that names its patch, variable and cell, so a patch that arrives in the wrong
+// place, or scrambled, shows.
+double tag(int gid, int v, long cell) { return 1e7 * gid + 1e4 * v + double(cell); }
+
+// How many values of `u` (over the mesh's local patches) differ from their tags, on every rank.
+long wrong_tags_everywhere(const Mesh& mesh, const Pack5& u) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
+  long bad = long(u.extent(0)) != mesh.num_local() ? 1000000 : 0;
+  const long cells = long(u.extent(2) * u.extent(3) * u.extent(4));
+  for (int lp = 0; bad == 0 && lp < mesh.num_local(); ++lp)
+    for (int v = 0; v < int(u.extent(1)); ++v)
+      for (long c = 0; c < cells; ++c) bad += h.data()[(long(lp) * u.extent(1) + v) * cells + c] != tag(mesh.local_gids()[lp], v, c);
+  return sum_over_ranks(bad);
+}
+
+Pack5 tagged_pack(const Mesh& mesh, int nv) {
+  const PatchShape& s = mesh.shape();
+  Pack5 u("tagged", mesh.num_local(), nv, s.total(2), s.total(1), s.total(0));
+  auto h = Kokkos::create_mirror_view(u);
+  const long cells = long(s.total_cells());
+  for (int lp = 0; lp < mesh.num_local(); ++lp)
+    for (int v = 0; v < nv; ++v)
+      for (long c = 0; c < cells; ++c) h.data()[(long(lp) * nv + v) * cells + c] = tag(mesh.local_gids()[lp], v, c);
+  Kokkos::deep_copy(u, h);
+  return u;
+}
+}  // namespace
+
+TEST(Redistribution, PatchesMoveWithTheirDataAndTheHaloPlanFollows) {
+  int rank = 0, nranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  MeshSpec spec;
+  spec.dim = 2;
+  spec.cells = {32, 32, 1};
+  spec.patch_cells = {8, 8, 1};
+  const VarLayout state = make_layout(2, 1, true);
+  Mesh mesh(spec, BoundaryConditions(), rank, nranks, state, refined_forest(2, 4, 0.25, 0.75, 0.5, 0.625));
+  const int n = mesh.tree().size();
+  // Weights as a measured cost would give them (the same on every rank), then everything on
+  // the last rank, which leaves the others empty.
+  std::vector<double> weights(n);
+  std::mt19937 rng(11);
+  std::lognormal_distribution<double> cost(0.0, 1.0);
+  for (double& w : weights) w = cost(rng);
+  std::vector<int> all_on_last(nranks + 1, 0);
+  all_on_last.back() = n;
+  for (const std::vector<int>& partition : {partition_by_weight(weights, nranks), all_on_last}) {
+    Pack5 state_pack = tagged_pack(mesh, state.nvar), scalar_pack = tagged_pack(mesh, 1);
+    redistribute_patches(mesh, partition, {&state_pack, &scalar_pack});
+    EXPECT_EQ(mesh.partition(), partition);
+    ASSERT_EQ(mesh.num_local(), partition[rank + 1] - partition[rank]);
+    EXPECT_EQ(wrong_tags_everywhere(mesh, state_pack), 0);
+    EXPECT_EQ(wrong_tags_everywhere(mesh, scalar_pack), 0);
+    // The geometry follows the patches, and the rebuilt plan fills their ghosts.
+    for (int lp = 0; lp < mesh.num_local(); ++lp) {
+      const LogicalLocation& loc = mesh.tree().leaf(mesh.local_gids()[lp]);
+      EXPECT_DOUBLE_EQ(mesh.geometry(lp).dx[0], 1.0 / double(32 << loc.level));
+      EXPECT_DOUBLE_EQ(mesh.geometry(lp).x0[1], loc.lx[1] * 8.0 / double(32 << loc.level));
+    }
+    expect_exact_everywhere(mesh, state.nvar);
+  }
+}
