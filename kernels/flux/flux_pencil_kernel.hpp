@@ -52,7 +52,7 @@ inline IndexBox pencil_starts(int np, const PatchShape& s, int dir, int lanes) {
 // (perf/RESULTS.md). Generic windows hold a runtime count nv <= NVMAX.
 template <int DIR, int LANES, int NVMAX, EosFamily F, bool CHARACTERISTIC>
 void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& shape, const Pack5& u,
-            const RealView2& dx, const Pack5& du, bool accumulate, const PatchSet& patches) {
+            const RealView2& dx, const Pack5& du, bool accumulate, const PatchSet& patches, const Pack5& faces) {
   constexpr int nvmax = NVMAX;
   const TransportedVariables tv = transported_variables(mat.vars);
   const int ntransported = tv.count;
@@ -63,6 +63,12 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
   const int np = int(u.extent(0));
   const int first = shape.begin(DIR), last = shape.end(DIR);  // interior cells [first, last)
   const int lane0 = shape.begin(LD);
+  // The patch's two boundary faces along DIR, stored for flux correction when asked for
+  // (split_flux_divergence.hpp): (patch, low/high, transported variable, a, b), with a and b
+  // the interior indices across DIR (j, k for x; i, k for y; i, j for z).
+  const bool store_faces = faces.data() != nullptr;
+  const int across_a = DIR == 0 ? shape.begin(1) : shape.begin(0);
+  const int across_b = DIR == 2 ? shape.begin(1) : shape.begin(2);
 
   par_for("flux_divergence", restrict_to(pencil_starts(np, shape, DIR, LANES), patches), KOKKOS_LAMBDA(int p, int ks, int js, int is) {
     // Index of cell n along DIR in lane l.
@@ -158,6 +164,15 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
     for (int s = 0; s < width; ++s) load(s, first - 3 + s, s - 1);
     const Real inv_dx = 1.0 / dx(p, DIR);
     Real left_face[nvmax][LANES];
+    // Face fluxes of variable v, one per lane, into boundary face `side` (0 low, 1 high).
+    auto store_face = [&](int side, int v, const Real* lane_faces) {
+      for (int l = 0; l < LANES; ++l) {
+        int k, j, i;
+        cell(first, l, k, j, i);
+        const int a = (DIR == 0 ? j : i) - across_a, b = (DIR == 2 ? j : k) - across_b;
+        faces(p, side, v, a, b) = lane_faces[l];
+      }
+    };
     int base = 0;  // the window is a ring: cell n - 3 + s sits in slot (base + s) mod width
     for (int n = first; n <= last; ++n) {  // face n - 1/2
       int slot[width];
@@ -303,6 +318,10 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
             const Real d = -(face[v][l] - left_face[v][l]) * inv_dx;
             out[l * lane_stride] = accumulate ? out[l * lane_stride] + d : d;
           }
+        } else if (store_faces) {
+          // The low boundary face, in the branch the first face takes anyway: a test of its
+          // own in this loop cost the y sweep 45 % even with no faces to store.
+          store_face(0, v, face[v]);
         }
         for (int l = 0; l < LANES; ++l) left_face[v][l] = face[v][l];
       }
@@ -323,14 +342,17 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
       load(base, n + 3, base == 0 ? width - 1 : base - 1);
       base = base + 1 < width ? base + 1 : 0;
     }
+    // The high boundary face: the last face of the loop, kept as left_face.
+    if (store_faces)
+      for (int v = 0; v < nv; ++v) store_face(1, v, left_face[v]);
   });
 }
 
 template <int DIR, int NV, EosFamily F, bool C>
 void launch_lanes(bool wide, const FluxModel& fm, Real b, Real lim, const PatchShape& shape, const Pack5& u,
-                  const RealView2& dx, const Pack5& du, bool accumulate, const PatchSet& patches) {
-  if (wide) launch<DIR, 4, NV, F, C>(fm, b, lim, shape, u, dx, du, accumulate, patches);
-  else launch<DIR, 1, NV, F, C>(fm, b, lim, shape, u, dx, du, accumulate, patches);
+                  const RealView2& dx, const Pack5& du, bool accumulate, const PatchSet& patches, const Pack5& faces) {
+  if (wide) launch<DIR, 4, NV, F, C>(fm, b, lim, shape, u, dx, du, accumulate, patches, faces);
+  else launch<DIR, 1, NV, F, C>(fm, b, lim, shape, u, dx, du, accumulate, patches, faces);
 }
 
 // The EOS fixed at compile time for the layouts in use (so the cell loads vectorise): a fluid
@@ -338,19 +360,19 @@ void launch_lanes(bool wide, const FluxModel& fm, Real b, Real lim, const PatchS
 // strength takes the run-time switch.
 template <int DIR, int NV, bool C>
 void launch_family(EosFamily family, bool wide, const FluxModel& fm, Real b, Real lim, const PatchShape& shape,
-                   const Pack5& u, const RealView2& dx, const Pack5& du, bool accumulate, const PatchSet& patches) {
+                   const Pack5& u, const RealView2& dx, const Pack5& du, bool accumulate, const PatchSet& patches, const Pack5& faces) {
   switch (family) {
     case EosFamily::gas:
-      if constexpr (NV == cons::count) return launch_lanes<DIR, NV, EosFamily::gas, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
+      if constexpr (NV == cons::count) return launch_lanes<DIR, NV, EosFamily::gas, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches, faces);
       break;
     case EosFamily::birch_murnaghan:
-      return launch_lanes<DIR, NV, EosFamily::birch_murnaghan, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
+      return launch_lanes<DIR, NV, EosFamily::birch_murnaghan, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches, faces);
     case EosFamily::us_up:
-      return launch_lanes<DIR, NV, EosFamily::us_up, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
+      return launch_lanes<DIR, NV, EosFamily::us_up, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches, faces);
     case EosFamily::any:
       break;
   }
-  launch_lanes<DIR, NV, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
+  launch_lanes<DIR, NV, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches, faces);
 }
 
 // The launcher of one variant: picks the lane width, the exact variable count and the EOS
@@ -358,7 +380,7 @@ void launch_family(EosFamily family, bool wide, const FluxModel& fm, Real b, Rea
 template <int DIR, bool C>
 void flux_divergence_variant(const MaterialModel& mat, const SchemeParams& scheme, const PatchShape& shape,
                              const Pack5& u, const RealView2& dx, const Pack5& du, bool accumulate, Real stage_dt,
-                             const PatchSet& patches) {
+                             const PatchSet& patches, const Pack5& faces) {
   // Lanes must tile the patch's extent along the lane direction; a GPU build uses one lane
   // per thread (its parallelism comes from the threads, and registers are scarce).
   const int extent = shape.n[lane_dir(DIR)];
@@ -378,23 +400,23 @@ void flux_divergence_variant(const MaterialModel& mat, const SchemeParams& schem
   // branch and 6 relaxing ones (Us-Up).
   const int nt = transported_variables(mat.vars).count;
   switch (nt) {
-    case 5: return launch_family<DIR, 5, C>(family, wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
-    case 8: return launch_family<DIR, 8, C>(family, wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
-    case 12: return launch_family<DIR, 12, C>(family, wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
-    case 11: return launch_lanes<DIR, 11, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
-    case 15: return launch_lanes<DIR, 15, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
+    case 5: return launch_family<DIR, 5, C>(family, wide, fm, b, lim, shape, u, dx, du, accumulate, patches, faces);
+    case 8: return launch_family<DIR, 8, C>(family, wide, fm, b, lim, shape, u, dx, du, accumulate, patches, faces);
+    case 12: return launch_family<DIR, 12, C>(family, wide, fm, b, lim, shape, u, dx, du, accumulate, patches, faces);
+    case 11: return launch_lanes<DIR, 11, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches, faces);
+    case 15: return launch_lanes<DIR, 15, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches, faces);
     case 26:
       if constexpr (!C)
         if (family == EosFamily::us_up)
-          return launch_lanes<DIR, 26, EosFamily::us_up, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
+          return launch_lanes<DIR, 26, EosFamily::us_up, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches, faces);
       break;
     default: break;
   }
   if (nt <= generic_window)
-    return launch_lanes<DIR, generic_window, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches);
+    return launch_lanes<DIR, generic_window, EosFamily::any, C>(wide, fm, b, lim, shape, u, dx, du, accumulate, patches, faces);
   // Many Maxwell branches: one lane keeps the window small.
   PBX_DEVICE_ASSERT(nt <= max_flux_variables, "too many variables for the flux kernel");
-  launch<DIR, 1, max_flux_variables, EosFamily::any, C>(fm, b, lim, shape, u, dx, du, accumulate, patches);
+  launch<DIR, 1, max_flux_variables, EosFamily::any, C>(fm, b, lim, shape, u, dx, du, accumulate, patches, faces);
 }
 
 }  // namespace flux_pencil

@@ -22,16 +22,25 @@ struct SchemeParams {
 // else assigned. u must have its ghosts filled. dx is (patch, dir). stage_dt is the time step
 // of the forward-Euler stage du will be applied with: the positivity limiter needs it (0
 // leaves the fluxes unlimited). Only the patches of `patches` are visited.
+// boundary_faces, when given (boundary_face_fluxes below): each visited patch's face fluxes
+// on its two boundary faces along DIR are stored there too, as the divergence used them
+// (after the positivity limiter), for the flux correction of a refined mesh.
 template <int DIR>
 void add_flux_divergence(const MaterialModel& mat, const SchemeParams& scheme, const PatchShape& shape, const Pack5& u,
                          const RealView2& dx, const Pack5& du, bool accumulate, Real stage_dt = 0,
-                         const PatchSet& patches = PatchSet());
+                         const PatchSet& patches = PatchSet(), const Pack5& boundary_faces = Pack5());
+
+// Room for the boundary face fluxes along `dir` of np patches: (patch, low/high face,
+// transported variable (flux/transported_variables.hpp: the order of its `var` list),
+// a, b), where a and b are the interior cell indices across dir counted from the first
+// interior cell (j, k for x; i, k for y; i, j for z).
+Pack5 boundary_face_fluxes(const MaterialModel& mat, const PatchShape& shape, int dir, int np);
 
 // The characteristic-wise variant on its own (add_flux_divergence calls it when
 // scheme.characteristic is set); compiled in characteristic_flux_divergence.cpp.
 template <int DIR>
 void add_characteristic_flux_divergence(const MaterialModel& mat, const SchemeParams& scheme, const PatchShape& shape,
                                         const Pack5& u, const RealView2& dx, const Pack5& du, bool accumulate,
-                                        Real stage_dt, const PatchSet& patches);
+                                        Real stage_dt, const PatchSet& patches, const Pack5& boundary_faces);
 
 }  // namespace pbxshock
