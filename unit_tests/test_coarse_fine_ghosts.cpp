@@ -329,3 +329,71 @@ TEST(Redistribution, PatchesMoveWithTheirDataAndTheHaloPlanFollows) {
     expect_exact_everywhere(mesh, state.nvar);
   }
 }
+
+TEST(CoarseFineGhosts, LevelsetsProlongWithTheCentralSlopeStatesWithMinmod) {
+  // A smooth curved field, x^2 + y^2, through a state pack (density) and a scalar pack
+  // (a levelset's). Where a ghost cell is copied or restricted the two packs agree bit for
+  // bit; where it is prolonged, the state's minmod slope takes the smaller one-sided
+  // difference and the scalar's central slope their mean, which for a quadratic is the exact
+  // gradient at the parent: the scalar's prolonged values are the closer to the field, and
+  // some differ from the state's.
+  int rank = 0, nranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  MeshSpec spec;
+  spec.dim = 2;
+  spec.cells = {32, 32, 1};
+  spec.patch_cells = {8, 8, 1};
+  Mesh mesh(spec, BoundaryConditions(), rank, nranks, VarLayout(), refined_forest(2, 4, 0.25, 0.75, 2.0, 2.0));
+  const PatchShape& s = mesh.shape();
+  const int np = mesh.num_local();
+  auto field = [&](int lp, int j, int i) {
+    const PatchGeometry& g = mesh.geometry(lp);
+    const double x = g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0], y = g.x0[1] + (j - s.ng[1] + 0.5) * g.dx[1];
+    return x * x + y * y;
+  };
+  Pack5 state("state", np, cons::count, 1, s.total(1), s.total(0)), scalar("scalar", np, 1, 1, s.total(1), s.total(0));
+  auto hs = Kokkos::create_mirror_view(state);
+  auto hl = Kokkos::create_mirror_view(scalar);
+  for (int lp = 0; lp < np; ++lp)
+    for (int j = s.begin(1); j < s.end(1); ++j)
+      for (int i = s.begin(0); i < s.end(0); ++i) {
+        // A state the fill passes through unchanged (no walls): density the field, at rest.
+        hs(lp, cons::density, 0, j, i) = field(lp, j, i);
+        hs(lp, cons::energy, 0, j, i) = 1.0;
+        hl(lp, 0, 0, j, i) = field(lp, j, i);
+      }
+  Kokkos::deep_copy(state, hs);
+  Kokkos::deep_copy(scalar, hl);
+  exchange_halos(mesh.halo(), state);
+  exchange_halos(mesh.halo(), scalar);
+  Kokkos::deep_copy(hs, state);
+  Kokkos::deep_copy(hl, scalar);
+  // Which ghost cells are prolonged, from the plan.
+  auto p = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh.halo().map.prolongations);
+  std::vector<std::vector<bool>> prolonged(np, std::vector<bool>(s.total_cells(), false));
+  for (long n = 0; n < long(p.extent(0)); ++n) prolonged[p(n, prolong_col::dst_patch)][p(n, prolong_col::dst_cell)] = true;
+  long copies_differ = 0, prolonged_differ = 0, checked = 0;
+  double state_error = 0, scalar_error = 0;
+  for (int lp = 0; lp < np; ++lp)
+    for (int j = 0; j < s.total(1); ++j)
+      for (int i = 0; i < s.total(0); ++i) {
+        const bool ghost = i < s.begin(0) || i >= s.end(0) || j < s.begin(1) || j >= s.end(1);
+        if (!ghost) continue;
+        const double a = hs(lp, cons::density, 0, j, i), b = hl(lp, 0, 0, j, i);
+        if (!prolonged[lp][j * s.total(0) + i]) {
+          copies_differ += a != b;
+          continue;
+        }
+        ++checked;
+        prolonged_differ += a != b;
+        state_error = std::max(state_error, std::fabs(a - field(lp, j, i)));
+        scalar_error = std::max(scalar_error, std::fabs(b - field(lp, j, i)));
+      }
+  double worst[2] = {state_error, scalar_error};
+  MPI_Allreduce(MPI_IN_PLACE, worst, 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  EXPECT_EQ(sum_over_ranks(copies_differ), 0);
+  EXPECT_GT(sum_over_ranks(checked), 0);
+  EXPECT_GT(sum_over_ranks(prolonged_differ), 0) << "the two slopes gave the same prolongations";
+  EXPECT_LT(worst[1], worst[0]) << "central slope error " << worst[1] << ", minmod " << worst[0];
+}
