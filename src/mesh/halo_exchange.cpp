@@ -1,11 +1,10 @@
 // The halo exchange: device pack, MPI messages through host mirrors (which alias the device
 // views on Serial and OpenMP, and are real copies on a GPU build), then the ghost-fill kernel.
-#include <mpi.h>
-
 #include <stdexcept>
 #include <string>
 
 #include "mesh/halo_plan.hpp"
+#include "mesh/peer_messages.hpp"
 
 namespace pbxshock {
 
@@ -36,20 +35,8 @@ void exchange_halos(HaloPlan& plan, const Pack5& u, const VarLayout& vars, const
     auto send_host = Kokkos::create_mirror_view(plan.send_buffer);
     Kokkos::deep_copy(send_host, plan.send_buffer);
     auto recv_host = Kokkos::create_mirror_view(plan.map.recv_buffer);
-    std::vector<MPI_Request> requests;
-    requests.reserve(plan.sends.size() + plan.recvs.size());
-    constexpr int tag = 17;
-    for (const auto& r : plan.recvs) {
-      requests.emplace_back();
-      MPI_Irecv(recv_host.data() + r.offset * nv, int(r.count * nv), MPI_DOUBLE, r.rank, tag,
-                MPI_COMM_WORLD, &requests.back());
-    }
-    for (const auto& s : plan.sends) {
-      requests.emplace_back();
-      MPI_Isend(send_host.data() + s.offset * nv, int(s.count * nv), MPI_DOUBLE, s.rank, tag,
-                MPI_COMM_WORLD, &requests.back());
-    }
-    MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+    constexpr int halo_tag = 17;
+    exchange_with_peers(plan.sends, send_host.data(), plan.recvs, recv_host.data(), nv, halo_tag);
     Kokkos::deep_copy(plan.map.recv_buffer, recv_host);
   }
   fill_ghosts(plan.map, u, vars, only_patches, layers, deep_patches);

@@ -1,0 +1,24 @@
+// Posts every receive, then every send, and waits for all (mesh/peer_messages.hpp).
+#include "mesh/peer_messages.hpp"
+
+#include <mpi.h>
+
+namespace pbxshock {
+
+void exchange_with_peers(const std::vector<HaloPeer>& sends, const double* send, const std::vector<HaloPeer>& recvs,
+                         double* recv, int values_per_entry, int tag) {
+  const long nv = values_per_entry;
+  std::vector<MPI_Request> requests;
+  requests.reserve(sends.size() + recvs.size());
+  for (const auto& r : recvs) {
+    requests.emplace_back();
+    MPI_Irecv(recv + r.offset * nv, int(r.count * nv), MPI_DOUBLE, r.rank, tag, MPI_COMM_WORLD, &requests.back());
+  }
+  for (const auto& s : sends) {
+    requests.emplace_back();
+    MPI_Isend(send + s.offset * nv, int(s.count * nv), MPI_DOUBLE, s.rank, tag, MPI_COMM_WORLD, &requests.back());
+  }
+  MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+}
+
+}  // namespace pbxshock
