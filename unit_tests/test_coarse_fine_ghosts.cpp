@@ -22,8 +22,10 @@
 #include "mesh/mesh.hpp"
 #include "mesh/pack_redistribution.hpp"
 #include "mesh/weighted_partition.hpp"
+#include "refined_forests.hpp"
 
 using namespace pbxshock;
+using testing_helpers::refined_forest;
 
 namespace {
 
@@ -35,26 +37,6 @@ long sum_over_ranks(long x) {
 
 // A different linear field per variable, of order 1 to 10 on the unit box.
 double linear_field(int v, const double x[3]) { return 1.0 + v + (0.5 + v) * x[0] + (2.0 - 0.1 * v) * x[1] - 0.7 * x[2]; }
-
-// Refines, from the root grid, the leaves whose lower corner lies in [lo, hi) of the unit box,
-// then, one level further, those of them in [lo2, hi2) (2:1 balance refines around them).
-ReplicatedForest refined_forest(int dim, long root, double lo, double hi, double lo2, double hi2) {
-  const std::array<long, 3> roots{root, dim > 1 ? root : 1, dim > 2 ? root : 1};
-  ReplicatedForest tree(dim, roots, {false, false, false}, 2);
-  for (int round = 0; round < 2; ++round) {
-    const double a = round == 0 ? lo : lo2, b = round == 0 ? hi : hi2;
-    std::vector<int> flags(tree.size(), 0);
-    for (int g = 0; g < tree.size(); ++g) {
-      const LogicalLocation& loc = tree.leaf(g);
-      const double size = 1.0 / double(root << loc.level);
-      bool inside = loc.level == round;
-      for (int d = 0; d < dim; ++d) inside = inside && loc.lx[d] * size >= a && loc.lx[d] * size < b;
-      flags[g] = inside ? 1 : 0;
-    }
-    tree.adapt(flags);
-  }
-  return tree;
-}
 
 struct GhostCheck {
   long checked = 0, wrong = 0, unfilled = 0;

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/variables.hpp"
+#include "mesh/flux_correction_plan.hpp"
 #include "mesh/halo_plan.hpp"
 #include "mesh/weighted_partition.hpp"
 
@@ -97,6 +98,7 @@ void Mesh::build_local_patches() {
   Kokkos::deep_copy(dx_, hdx);
   Kokkos::deep_copy(volume_, hvol);
   halo_ = build_halo_plan(tree_, partition_, shape_, bc_, rank_, vars_);
+  flux_correction_ = build_flux_correction_plan(tree_, partition_, shape_, rank_);
 }
 
 long Mesh::global_cells() const { return long(tree_.size()) * shape_.interior_cells(); }

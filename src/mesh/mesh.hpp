@@ -7,6 +7,7 @@
 
 #include "core/patch_shape.hpp"
 #include "core/var_layout.hpp"
+#include "amr/flux_correction.hpp"
 #include "ghost/ghost_map.hpp"
 #include "mesh/boundary.hpp"
 #include "mesh/replicated_forest.hpp"
@@ -35,6 +36,19 @@ struct HaloPlan {
   IntView2 send_entries;  // (n, 3): local patch, flat cell, restrict (pack_halo_sends)
   RealView1 send_buffer;
   std::vector<HaloPeer> sends, recvs;
+};
+
+// Where this rank's coarse patches meet finer ones, and what it owes other ranks' coarse
+// patches (mesh/flux_correction_plan.hpp). Empty on a uniform mesh.
+struct FluxCorrectionPlan {
+  FluxCorrectionMap map;
+  IntView2 send_entries;  // (n, flux_send_col::count), in the order the peers receive them
+  RealView1 send_buffer;  // sized by the exchange, for the material at hand
+  std::vector<HaloPeer> sends, recvs;
+  long recv_slots = 0;
+  // Whether this rank takes part: it corrects a coarse patch, or sends fine faces to one.
+  // The flux sweeps must then store its patches' boundary faces.
+  bool has_work() const { return map.size() > 0 || send_entries.extent(0) > 0; }
 };
 
 class Mesh {
@@ -67,6 +81,7 @@ class Mesh {
   RealView2 dx() const { return dx_; }              // (local patch, dir) on the device
   RealView1 cell_volume() const { return volume_; } // (local patch)
   HaloPlan& halo() { return halo_; }
+  FluxCorrectionPlan& flux_correction() { return flux_correction_; }
   const BoundaryConditions& boundaries() const { return bc_; }
 
  private:
@@ -82,6 +97,7 @@ class Mesh {
   RealView1 volume_;
   VarLayout vars_;
   HaloPlan halo_;
+  FluxCorrectionPlan flux_correction_;
 
   // This rank's patch list, geometry and halo plan, from tree_ and partition_.
   void build_local_patches();

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "chemistry/chemistry_step.hpp"
 #include "core/error.hpp"
@@ -15,6 +16,8 @@
 #include "core/variables.hpp"
 #include "flux/material_flux.hpp"
 #include "ghost/free_surface_ghosts.hpp"
+#include "flux/transported_variables.hpp"
+#include "mesh/flux_correction_plan.hpp"
 #include "mesh/halo_plan.hpp"
 #include "reduce/cfl.hpp"
 #include "stress/stress_rate.hpp"
@@ -51,6 +54,8 @@ HydroSolver::HydroSolver(Mesh& mesh, const MaterialModel& material, const Scheme
   if (has_variable_viscosity(material))
     viscosity_ = Pack4("cell_viscosity", np, s.total(2), s.total(1), s.total(0));
   if (material.reactive) patch_substeps_ = PatchSubstepView("patch_chemistry_substeps", np);
+  if (mesh.flux_correction().has_work())
+    for (int d = 0; d < s.dim; ++d) boundary_faces_.dir[d] = boundary_face_fluxes(material, s, d, np);
   const BoundaryConditions& bc = mesh.boundaries();
   inflow_rate_ = piston_inflow_rate(bc.inflow_density, bc.inflow_energy);
 }
@@ -127,9 +132,15 @@ void HydroSolver::compute_rate(const Pack5& u, double dt) {
   const auto& s = mesh_.shape();
   // Every TVD-RK3 stage is a forward-Euler step of size dt (Shu-Osher form): the positivity
   // limiter bounds the fluxes for that step.
-  add_flux_divergence<0>(material_, scheme_, s, u, mesh_.dx(), du_, false, dt, active_);
-  if (s.dim > 1) add_flux_divergence<1>(material_, scheme_, s, u, mesh_.dx(), du_, true, dt, active_);
-  if (s.dim > 2) add_flux_divergence<2>(material_, scheme_, s, u, mesh_.dx(), du_, true, dt, active_);
+  // On a refined mesh the sweeps also store the patches' boundary face fluxes, and the
+  // coarse cells at coarse-fine faces then take the fine fluxes (amr/flux_correction.hpp).
+  FluxCorrectionPlan& correction = mesh_.flux_correction();
+  if (correction.has_work() && !active_.all())
+    throw std::logic_error("HydroSolver: flux correction of a material updated on part of the patches is not built yet");
+  add_flux_divergence<0>(material_, scheme_, s, u, mesh_.dx(), du_, false, dt, active_, boundary_faces_.dir[0]);
+  if (s.dim > 1) add_flux_divergence<1>(material_, scheme_, s, u, mesh_.dx(), du_, true, dt, active_, boundary_faces_.dir[1]);
+  if (s.dim > 2) add_flux_divergence<2>(material_, scheme_, s, u, mesh_.dx(), du_, true, dt, active_, boundary_faces_.dir[2]);
+  correct_coarse_fine_fluxes(correction, boundary_faces_, transported_variables(material_.vars), s, mesh_.dx(), du_);
   if (needs_temperature(material_)) compute_temperature(material_, s, u, temperature_, conductivity_, active_);
   if (viscosity_.data()) compute_cell_viscosity(material_, s, u, temperature_, viscosity_, active_);
   add_stress_rate(material_, s, u, temperature_, viscosity_, mesh_.dx(), du_, active_);

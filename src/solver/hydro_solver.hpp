@@ -79,6 +79,9 @@ class HydroSolver {
   RealView1 own_inflow_;  // set_piston_inflow's states as the ghost map holds them; empty: the mesh's
   StatePacks state_;
   Pack5 u0_, du_;
+  // The sweeps' boundary face fluxes, per direction, where the mesh has coarse-fine faces
+  // this rank corrects or feeds (mesh/flux_correction_plan.hpp); else empty.
+  BoundaryFaces boundary_faces_;
   Pack4 temperature_;  // cell temperatures for conduction and the melt switch
   Pack4 conductivity_;  // cell conductivities k(T, Y) when the model conducts
   Pack4 viscosity_;    // cell viscosities where they vary (the melt switch); else empty
