@@ -36,21 +36,26 @@ inline pbxshock::InitialCondition riemann_config3() {
   return ic;
 }
 
-// `limiter`: the positivity limiter (on by default, as in a deck); `characteristic`:
-// Numerics/reconstruction = characteristic (off by default, as in a deck).
-inline Problem make_problem(int n, int patch, const pbxshock::MaterialModel& material = Problem::ideal_gas(),
-                            const pbxshock::InitialCondition& ic = riemann_config3(), double length = 1.0,
-                            bool limiter = true, bool characteristic = false) {
-  using namespace pbxshock;
-  Problem pr;
-  pr.material = material;
-  MeshSpec m;
+// An N x N square of side `length` in patches of P x P: the root grid of a problem's mesh.
+inline pbxshock::MeshSpec square_mesh(int n, int patch, double length = 1.0) {
+  pbxshock::MeshSpec m;
   m.dim = 2;
   m.cells = {n, n, 1};
   m.patch_cells = {patch, patch, 1};
   m.hi = {length, length, 1};
-  BoundaryConditions bc;
-  pr.mesh = std::make_unique<Mesh>(m, bc, 0, 1, pr.material.vars);
+  return m;
+}
+
+// The problem on a given mesh (uniform or refined): the solver with the decks' default
+// scheme but ENO3 bias 2, the initial state set on every patch, ghosts filled.
+// `limiter`: the positivity limiter (on by default, as in a deck); `characteristic`:
+// Numerics/reconstruction = characteristic (off by default, as in a deck).
+inline Problem problem_on_mesh(std::unique_ptr<pbxshock::Mesh> mesh, const pbxshock::MaterialModel& material,
+                               const pbxshock::InitialCondition& ic, bool limiter = true, bool characteristic = false) {
+  using namespace pbxshock;
+  Problem pr;
+  pr.material = material;
+  pr.mesh = std::move(mesh);
   SchemeParams scheme;
   scheme.eno3_bias = 2.0;
   scheme.positivity_limiter = limiter;
@@ -65,6 +70,15 @@ inline Problem make_problem(int n, int patch, const pbxshock::MaterialModel& mat
   pr.solver->fill_ghosts(pr.solver->conserved());
   Kokkos::fence();
   return pr;
+}
+
+// The N x N problem on a uniform mesh of P x P patches, walls zero-gradient (outflow).
+inline Problem make_problem(int n, int patch, const pbxshock::MaterialModel& material = Problem::ideal_gas(),
+                            const pbxshock::InitialCondition& ic = riemann_config3(), double length = 1.0,
+                            bool limiter = true, bool characteristic = false) {
+  auto mesh = std::make_unique<pbxshock::Mesh>(square_mesh(n, patch, length), pbxshock::BoundaryConditions(), 0, 1,
+                                               material.vars);
+  return problem_on_mesh(std::move(mesh), material, ic, limiter, characteristic);
 }
 
 // Times whole steps at the problem's stable dt: one warm-up step (first touch of every pack),
