@@ -2,6 +2,7 @@
 // rank's patch geometry and halo plan; rebuilds the last two for a new partition.
 #include "mesh/mesh.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -36,15 +37,18 @@ Mesh::Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nra
            ReplicatedForest(spec.dim, root_patches(spec), {bc.periodic(0), bc.periodic(1), bc.periodic(2)}, 0)) {}
 
 Mesh::Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nranks, const VarLayout& vars,
-           ReplicatedForest tree)
+           ReplicatedForest tree, const std::vector<int>& partition)
     : spec_(spec),
       bc_(bc),
       shape_(make_shape(spec)),
       tree_(std::move(tree)),
       // Equal weights: the block partition floor(gid * nranks / patches) in Morton order.
-      partition_(partition_by_weight(std::vector<double>(tree_.size(), 1.0), nranks)),
+      partition_(partition.empty() ? partition_by_weight(std::vector<double>(tree_.size(), 1.0), nranks) : partition),
       rank_(rank),
       vars_(vars) {
+  if (int(partition_.size()) != nranks + 1 || partition_.front() != 0 || partition_.back() != tree_.size() ||
+      !std::is_sorted(partition_.begin(), partition_.end()))
+    throw std::logic_error("Mesh: not a partition of the forest's patches over its ranks");
   if (tree_.dim() != spec.dim || tree_.patches_at_level(0) != root_patches(spec))
     throw std::logic_error("Mesh: the forest's root grid is not the spec's");
   // A ghost band reaches ng cells of its own level; across a coarse-fine face those must lie
@@ -58,7 +62,7 @@ Mesh::Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nra
                          " along axis " + std::to_string(d));
   // Decided from the replicated tree, so every rank throws together (an input error is
   // collective: a rank-local one would leave the others waiting at the next barrier).
-  if (tree_.size() < nranks)
+  if (partition.empty() && tree_.size() < nranks)
     throw InputError("Mesh: " + std::to_string(tree_.size()) + " patches for " + std::to_string(nranks) +
                      " ranks leave a rank without a patch; use fewer ranks or smaller patches");
   build_local_patches();

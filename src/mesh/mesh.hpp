@@ -59,8 +59,10 @@ class Mesh {
   // On a given forest, whose root grid must be the spec's (spec.cells / spec.patch_cells) and
   // whose periodic directions the boundaries'; its leaves may lie on several levels, each
   // finer one with half the cell size (the ghost map then restricts and prolongs).
+  // partition, when given (nranks + 1 offsets over the gids, the same on every rank): the
+  // owners of the patches; a rank may own none. Else the block partition.
   Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nranks, const VarLayout& vars,
-       ReplicatedForest tree);
+       ReplicatedForest tree, const std::vector<int>& partition = {});
 
   // Hands the patches out anew (nranks + 1 offsets over the gids, mesh/weighted_partition.hpp,
   // the same on every rank): this rank's patch list, geometry and halo plan are rebuilt. The
@@ -70,6 +72,10 @@ class Mesh {
   const MeshSpec& spec() const { return spec_; }
   const PatchShape& shape() const { return shape_; }
   const Forest& tree() const { return tree_; }
+  // The tree itself, to build a mesh on an adapted copy of it (mesh/regrid.hpp).
+  const ReplicatedForest& replicated_tree() const { return tree_; }
+  // The layout of the state the halo plan was built for.
+  const VarLayout& vars() const { return vars_; }
   // nranks + 1 offsets: rank r owns gids [partition()[r], partition()[r + 1]).
   const std::vector<int>& partition() const { return partition_; }
   int rank() const { return rank_; }

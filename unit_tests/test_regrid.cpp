@@ -1,0 +1,165 @@
+// Regridding (src/mesh/regrid.hpp) between solver steps on a periodic box of gas:
+// - repeated regrids with random flags keep mass, momentum and energy to 1e-13 of the sum of
+//   their magnitudes (issue 10), and the forest is 2:1 balanced after every one;
+// - the mesh split over the ranks and the whole mesh on one rank end bit for bit equal across
+//   regrids and steps (on 2 ranks in mpi2.physics_tests);
+// - refining every patch and coarsening them all back gives the state back to round-off
+//   (restriction of prolongation is the identity), also when the refined mesh's rank
+//   boundaries cut families in two (the regrid then first moves them onto one rank).
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <random>
+
+#include "gas_box.hpp"
+#include "mesh/regrid.hpp"
+
+using namespace pbxshock;
+using namespace testing_helpers;
+
+namespace {
+
+Pack5 gas_pack(const Mesh& mesh) {
+  const PatchShape& s = mesh.shape();
+  return Pack5("gas", mesh.num_local(), cons::count, s.total(2), s.total(1), s.total(0));
+}
+
+// `steps` solver steps on the pack (a solver is built for each mesh, as a run would rebuild its
+// own after a regrid).
+void run_steps(Mesh& mesh, Pack5& u, int steps) {
+  HydroSolver solver(mesh, MaterialModel(), SchemeParams(), 0.4);
+  Kokkos::deep_copy(solver.conserved(), u);
+  for (int n = 0; n < steps; ++n) solver.step(solver.stable_dt());
+  Kokkos::deep_copy(u, solver.conserved());
+}
+
+// Random flags for every gid, the same on every rank (one generator state per round); the
+// local ones for this mesh's patches.
+std::vector<int> random_local_flags(const Mesh& mesh, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> pick(0, 9);
+  std::vector<int> local;
+  for (int g = 0; g < mesh.tree().size(); ++g) {
+    const int r = pick(rng);
+    const int flag = r < 2 ? 1 : r < 8 ? -1 : 0;
+    if (g >= mesh.partition()[mesh.rank()] && g < mesh.partition()[mesh.rank() + 1]) local.push_back(flag);
+  }
+  return local;
+}
+
+// Leaves that touch (faces, edges, corners) differ by at most one level.
+long unbalanced_pairs(const Forest& tree) {
+  long bad = 0;
+  for (int g = 0; g < tree.size(); ++g)
+    for (int oy = -1; oy <= 1; ++oy)
+      for (int ox = -1; ox <= 1; ++ox) {
+        if (ox == 0 && oy == 0) continue;
+        for (int n : tree.neighbours(g, {ox, oy, 0}))
+          if (std::abs(tree.leaf(n).level - tree.leaf(g).level) > 1) ++bad;
+      }
+  return bad;
+}
+
+std::unique_ptr<Mesh> root_mesh(int rank, int nranks) {
+  return std::make_unique<Mesh>(unit_box(2, 4, 8), periodic_everywhere(), rank, nranks, VarLayout(),
+                                ReplicatedForest(2, {4, 4, 1}, {true, true, true}, 2));
+}
+
+}  // namespace
+
+TEST(Regrid, RepeatedRegridsBetweenStepsConserveToRoundOff) {
+  std::unique_ptr<Mesh> mesh = root_mesh(world_rank(), world_size());
+  Pack5 u = gas_pack(*mesh);
+  set_gas_state(*mesh, u);
+  const Totals first = totals(*mesh, u);
+  long refined = 0, coarsened = 0;
+  int deepest = 0;
+  double worst = 0;
+  for (int round = 0; round < 8; ++round) {
+    run_steps(*mesh, u, 3);
+    RegridResult r = regrid(*mesh, random_local_flags(*mesh, 100 + round), {RegridPack{&u, ProlongationSlope::minmod}});
+    mesh = std::move(r.mesh);
+    refined += r.refined;
+    coarsened += r.coarsened;
+    ASSERT_EQ(unbalanced_pairs(mesh->tree()), 0) << "round " << round;
+    for (int g = 0; g < mesh->tree().size(); ++g) deepest = std::max(deepest, mesh->tree().leaf(g).level);
+    const Totals now = totals(*mesh, u);
+    for (int v = 0; v < cons::count; ++v)
+      if (v != cons::momentum(2)) worst = std::max(worst, std::fabs(now.value[v] - first.value[v]) / first.magnitude[v]);
+    // Round-off of sums over ~1e4 cells of O(1) values, through prolongation (3 terms per
+    // value) and restriction (a mean of 4): ~1e-15 of the sum of magnitudes per round.
+    for (int v = 0; v < cons::count; ++v)
+      if (v != cons::momentum(2)) EXPECT_NEAR(now.value[v], first.value[v], 1e-13 * first.magnitude[v]) << "variable " << v << " round " << round;
+  }
+  if (world_rank() == 0)
+    std::printf("8 regrids: %ld leaves refined, %ld coarsened, deepest level %d, %d patches at the end; largest drift "
+                "%.2e of the sum of magnitudes\n",
+                refined, coarsened, deepest, mesh->tree().size(), worst);
+  // The test must have crossed every path: refinement, coarsening, and the deepest level.
+  EXPECT_GT(refined, 0);
+  EXPECT_GT(coarsened, 0);
+  EXPECT_EQ(deepest, 2);
+}
+
+TEST(Regrid, RankCountDoesNotChangeTheResultAcrossRegrids) {
+  std::unique_ptr<Mesh> split = root_mesh(world_rank(), world_size()), whole = root_mesh(0, 1);
+  Pack5 a = gas_pack(*split), b = gas_pack(*whole);
+  set_gas_state(*split, a);
+  set_gas_state(*whole, b);
+  for (int round = 0; round < 5; ++round) {
+    run_steps(*split, a, 2);
+    run_steps(*whole, b, 2);
+    RegridResult ra = regrid(*split, random_local_flags(*split, 7 + round), {RegridPack{&a, ProlongationSlope::minmod}});
+    RegridResult rb = regrid(*whole, random_local_flags(*whole, 7 + round), {RegridPack{&b, ProlongationSlope::minmod}});
+    split = std::move(ra.mesh);
+    whole = std::move(rb.mesh);
+  }
+  ASSERT_EQ(split->tree().size(), whole->tree().size());
+  auto ha = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a);
+  auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b);
+  const PatchShape& s = split->shape();
+  long differ = 0;
+  for (int lp = 0; lp < split->num_local(); ++lp) {
+    const int gid = split->local_gids()[lp];
+    for (int v = 0; v < cons::count; ++v)
+      for (int j = s.begin(1); j < s.end(1); ++j)
+        for (int i = s.begin(0); i < s.end(0); ++i)
+          if (ha(lp, v, 0, j, i) != hb(gid, v, 0, j, i)) ++differ;
+  }
+  EXPECT_EQ(sum_over_ranks(double(differ)), 0) << "cells that differ from the one-rank run";
+}
+
+TEST(Regrid, RefiningEverythingAndCoarseningBackIsTheIdentity) {
+  std::unique_ptr<Mesh> mesh = root_mesh(world_rank(), world_size());
+  Pack5 u = gas_pack(*mesh);
+  set_gas_state(*mesh, u);
+  auto before = Kokkos::create_mirror(Kokkos::HostSpace(), u);
+  Kokkos::deep_copy(before, u);
+  // The refined mesh's rank boundaries in the middle of families (at 4k + 2), so that on
+  // several ranks coarsening them back first moves patches to bring each family onto one rank.
+  std::vector<int> mid_family(world_size() + 1, 64);
+  mid_family[0] = 0;
+  for (int r = 1; r < world_size(); ++r) mid_family[r] = (r * 64 / world_size()) / 4 * 4 + 2;
+  RegridResult up =
+      regrid(*mesh, std::vector<int>(mesh->num_local(), 1), {RegridPack{&u, ProlongationSlope::minmod}}, mid_family);
+  EXPECT_EQ(up.refined, 4 * 16);
+  RegridResult down = regrid(*up.mesh, std::vector<int>(up.mesh->num_local(), -1), {RegridPack{&u, ProlongationSlope::minmod}});
+  EXPECT_EQ(down.coarsened, 16);
+  ASSERT_EQ(down.mesh->num_local(), int(before.extent(0)));
+  auto after = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
+  const PatchShape& s = down.mesh->shape();
+  double worst = 0;
+  for (int lp = 0; lp < down.mesh->num_local(); ++lp)
+    for (int v = 0; v < cons::count; ++v)
+      for (int j = s.begin(1); j < s.end(1); ++j)
+        for (int i = s.begin(0); i < s.end(0); ++i)
+          worst = std::max(worst, std::fabs(after(lp, v, 0, j, i) - before(lp, v, 0, j, i)));
+  // Values of order 1 to 10: the mean of four prolonged children differs from the parent by a
+  // few ulps.
+  EXPECT_LT(worst, 1e-14 * 10);
+}
