@@ -158,7 +158,8 @@ TEST(MemoryEstimate, MeshHostStructuresMatchTheHeap) {
   pbxshock::BoundaryConditions bc;
   const pbxshock::MaterialModel gas;
   const auto e = pbxshock::estimate_memory(spec, gas, {}, 1, pbxshock::mesh_patches(spec));
-  const double expected = e.item("patch tree") + e.item("patch geometry") + e.item("patch geometry views") + e.item("ghost map");
+  const double expected = e.item("patch tree") + e.item("patch geometry") + e.item("patch geometry views") +
+                          e.item("ghost map") + e.item("flux correction plan");
   const size_t before = mallinfo2().uordblks + mallinfo2().hblkhd;
   double grew;
   {

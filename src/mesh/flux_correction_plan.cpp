@@ -130,13 +130,8 @@ void correct_coarse_fine_fluxes(FluxCorrectionPlan& plan, const BoundaryFaces& f
     if (long(plan.map.recv_buffer.extent(0)) < recv_size)
       plan.map.recv_buffer = RealView1("flux_correction_recv", recv_size);
     pack_fine_face_means(plan.send_entries, faces, shape.dim, nv, plan.send_buffer);
-    Kokkos::fence();
-    auto send_host = Kokkos::create_mirror_view(plan.send_buffer);
-    Kokkos::deep_copy(send_host, plan.send_buffer);
-    auto recv_host = Kokkos::create_mirror_view(plan.map.recv_buffer);
     constexpr int flux_correction_tag = 23;
-    exchange_with_peers(plan.sends, send_host.data(), plan.recvs, recv_host.data(), nv, flux_correction_tag);
-    Kokkos::deep_copy(plan.map.recv_buffer, recv_host);
+    exchange_device_buffers(plan.sends, plan.send_buffer, plan.recvs, plan.map.recv_buffer, nv, flux_correction_tag);
   }
   correct_coarse_fine_rates(plan.map, faces, tv, shape, dx, du);
 }

@@ -31,13 +31,8 @@ void exchange_halos(HaloPlan& plan, const Pack5& u, const VarLayout& vars, const
   if (!plan.sends.empty() || !plan.recvs.empty()) {
     const int nv = int(u.extent(1));
     pack_halo_sends(plan.send_entries, u, plan.send_buffer);
-    Kokkos::fence();
-    auto send_host = Kokkos::create_mirror_view(plan.send_buffer);
-    Kokkos::deep_copy(send_host, plan.send_buffer);
-    auto recv_host = Kokkos::create_mirror_view(plan.map.recv_buffer);
     constexpr int halo_tag = 17;
-    exchange_with_peers(plan.sends, send_host.data(), plan.recvs, recv_host.data(), nv, halo_tag);
-    Kokkos::deep_copy(plan.map.recv_buffer, recv_host);
+    exchange_device_buffers(plan.sends, plan.send_buffer, plan.recvs, plan.map.recv_buffer, nv, halo_tag);
   }
   fill_ghosts(plan.map, u, vars, only_patches, layers, deep_patches);
 }

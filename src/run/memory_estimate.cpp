@@ -106,6 +106,9 @@ MemoryEstimate estimate_memory(const MeshSpec& mesh, const MaterialModel& materi
   // refined mesh (empty on the uniform mesh every run has today).
   view("ghost map", view_bytes(entries * ghost_col::count * sizeof(int)) + view_bytes(6 * real) + view_bytes(12 * real) +
                         2 * view_bytes(0));
+  // The flux correction plan: its entry and send lists, empty on a uniform mesh (its
+  // buffers are allocated only where messages are).
+  view("flux correction plan", 2 * view_bytes(0));
   const double remote = nranks > 1 ? entries : 0;  // upper bound
   view("halo buffers", view_bytes(remote * 3 * sizeof(int)) + 2 * view_bytes(remote * nvar * real));
   // While the plan is built: its entry list on the host (vector growth may double it), the
