@@ -22,10 +22,14 @@
 #include "mesh/mesh.hpp"
 #include "mesh/pack_redistribution.hpp"
 #include "mesh/weighted_partition.hpp"
+#include "gas_box.hpp"
 #include "refined_forests.hpp"
 
 using namespace pbxshock;
 using testing_helpers::refined_forest;
+using testing_helpers::unit_box;
+using testing_helpers::world_rank;
+using testing_helpers::world_size;
 
 namespace {
 
@@ -148,15 +152,10 @@ void expect_every_kind(const Mesh& mesh) {
 }  // namespace
 
 TEST(CoarseFineGhosts, LinearFieldIsExactForEveryEntryKindIn2D) {
-  int rank = 0, nranks = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  const int rank = world_rank(), nranks = world_size();
   // 4 x 4 root patches of 8 x 8 cells; the middle 2 x 2 refined, and one quarter of that
   // again: three levels, with coarse-fine faces and corners on every side of the middle.
-  MeshSpec spec;
-  spec.dim = 2;
-  spec.cells = {32, 32, 1};
-  spec.patch_cells = {8, 8, 1};
+  const MeshSpec spec = unit_box(2, 4, 8);
   ReplicatedForest tree = refined_forest(2, 4, 0.25, 0.75, 0.5, 0.625);
   ASSERT_TRUE(tree.is_balanced());
   int levels[3] = {0, 0, 0};
@@ -174,13 +173,8 @@ TEST(CoarseFineGhosts, DeepGhostBandOfTheGhostFluidMethodIsExactToo) {
   // Six ghost layers (the ghost-fluid mesh's) on patches of 12, the narrowest a refined mesh
   // allows: the prolonged band reaches 3 coarse cells out, and the layers beyond the stencil
   // come after it in the map.
-  int rank = 0, nranks = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
-  MeshSpec spec;
-  spec.dim = 2;
-  spec.cells = {48, 48, 1};
-  spec.patch_cells = {12, 12, 1};
+  const int rank = world_rank(), nranks = world_size();
+  MeshSpec spec = unit_box(2, 4, 12);
   spec.ghost_layers = 6;
   Mesh mesh(spec, BoundaryConditions(), rank, nranks, VarLayout(), refined_forest(2, 4, 0.25, 0.75, 0.5, 0.625));
   expect_every_kind(mesh);
@@ -189,14 +183,9 @@ TEST(CoarseFineGhosts, DeepGhostBandOfTheGhostFluidMethodIsExactToo) {
 }
 
 TEST(CoarseFineGhosts, LinearFieldIsExactForEveryEntryKindIn3D) {
-  int rank = 0, nranks = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  const int rank = world_rank(), nranks = world_size();
   // 4^3 root patches of 6^3 cells; the middle 2^3 refined once (two levels).
-  MeshSpec spec;
-  spec.dim = 3;
-  spec.cells = {24, 24, 24};
-  spec.patch_cells = {6, 6, 6};
+  const MeshSpec spec = unit_box(3, 4, 6);
   Mesh mesh(spec, BoundaryConditions(), rank, nranks, VarLayout(), refined_forest(3, 4, 0.25, 0.75, 2.0, 2.0));
   expect_every_kind(mesh);
   expect_exact_everywhere(mesh, cons::count);
@@ -205,10 +194,7 @@ TEST(CoarseFineGhosts, LinearFieldIsExactForEveryEntryKindIn3D) {
 TEST(CoarseFineGhosts, RefinedMeshRefusesPatchesNarrowerThanTwoGhostBands) {
   // 8 cells with the ghost-fluid method's 6 layers: a root patch's ghosts would reach past a
   // finer neighbour into leaves two levels finer. And an odd count has no children.
-  MeshSpec spec;
-  spec.dim = 2;
-  spec.cells = {32, 32, 1};
-  spec.patch_cells = {8, 8, 1};
+  MeshSpec spec = unit_box(2, 4, 8);
   spec.ghost_layers = 6;
   ReplicatedForest tree(2, {4, 4, 1}, {false, false, false}, 1);
   EXPECT_THROW(Mesh(spec, BoundaryConditions(), 0, 1, VarLayout(), tree), InputError);
@@ -224,13 +210,8 @@ TEST(CoarseFineGhosts, CoarseBufferTakesTheWallsMirrorImage) {
   // fine patches on the wall hold mirrored cells (momentum and shear flipped). Fields whose
   // mirror image is themselves: a + c y for the variables a wall keeps, b x for the two it
   // flips (x momentum, xy shear). Every ghost cell then comes back exact up to the wall.
-  int rank = 0, nranks = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
-  MeshSpec spec;
-  spec.dim = 2;
-  spec.cells = {32, 32, 1};
-  spec.patch_cells = {8, 8, 1};
+  const int rank = world_rank(), nranks = world_size();
+  const MeshSpec spec = unit_box(2, 4, 8);
   BoundaryConditions bc;
   bc.kind[0] = BoundaryKind::reflecting;
   const VarLayout state = make_layout(2, 1, false);
@@ -277,13 +258,8 @@ Pack5 tagged_pack(const Mesh& mesh, int nv) {
 }  // namespace
 
 TEST(Redistribution, PatchesMoveWithTheirDataAndTheHaloPlanFollows) {
-  int rank = 0, nranks = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
-  MeshSpec spec;
-  spec.dim = 2;
-  spec.cells = {32, 32, 1};
-  spec.patch_cells = {8, 8, 1};
+  const int rank = world_rank(), nranks = world_size();
+  const MeshSpec spec = unit_box(2, 4, 8);
   const VarLayout state = make_layout(2, 1, true);
   Mesh mesh(spec, BoundaryConditions(), rank, nranks, state, refined_forest(2, 4, 0.25, 0.75, 0.5, 0.625));
   const int n = mesh.tree().size();
@@ -319,13 +295,8 @@ TEST(CoarseFineGhosts, LevelsetsProlongWithTheCentralSlopeStatesWithMinmod) {
   // difference and the scalar's central slope their mean, which for a quadratic is the exact
   // gradient at the parent: the scalar's prolonged values are the closer to the field, and
   // some differ from the state's.
-  int rank = 0, nranks = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
-  MeshSpec spec;
-  spec.dim = 2;
-  spec.cells = {32, 32, 1};
-  spec.patch_cells = {8, 8, 1};
+  const int rank = world_rank(), nranks = world_size();
+  const MeshSpec spec = unit_box(2, 4, 8);
   Mesh mesh(spec, BoundaryConditions(), rank, nranks, VarLayout(), refined_forest(2, 4, 0.25, 0.75, 2.0, 2.0));
   const PatchShape& s = mesh.shape();
   const int np = mesh.num_local();
