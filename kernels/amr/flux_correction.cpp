@@ -3,22 +3,18 @@
 // coarse face flux in the coarse cell's rate (amr/flux_correction.hpp).
 #include "amr/flux_correction.hpp"
 
+#include "amr/face_axes.hpp"
 #include "core/par_for.hpp"
 
 namespace pbxshock {
 
 namespace {
 
-// The axes that a face's indices a and b count along, for faces normal to dir
-// (boundary_face_fluxes: j, k for x; i, k for y; i, j for z).
-KOKKOS_INLINE_FUNCTION int axis_a(int dir) { return dir == 0 ? 1 : 0; }
-KOKKOS_INLINE_FUNCTION int axis_b(int dir) { return dir == 2 ? 1 : 2; }
-
 // The mean of the 2^(dim-1) fine faces (equal areas) that make up one coarse face, lowest at
 // (a, b). Both the local and the remote path go through it, so a coarse patch's correction is
 // the same bits whichever rank its fine neighbour lives on.
 KOKKOS_INLINE_FUNCTION Real fine_face_mean(const Pack5& f, int dim, int dir, int p, int side, int v, int a, int b) {
-  const int na = axis_a(dir) < dim ? 2 : 1, nb = axis_b(dir) < dim ? 2 : 1;
+  const int na = face_axis_a(dir) < dim ? 2 : 1, nb = face_axis_b(dir) < dim ? 2 : 1;
   Real sum = 0;
   for (int tb = 0; tb < nb; ++tb)
     for (int ta = 0; ta < na; ++ta) sum += f(p, side, v, a + ta, b + tb);
@@ -56,8 +52,8 @@ void correct_coarse_fine_rates(const FluxCorrectionMap& map, const BoundaryFaces
       const int src_a = e(n, flux_fix_col::src_a), src_b = e(n, flux_fix_col::src_b);
       int idx[3];
       idx[d] = side == 0 ? s.begin(d) : s.end(d) - 1;
-      idx[axis_a(d)] = a + s.ng[axis_a(d)];
-      idx[axis_b(d)] = b + s.ng[axis_b(d)];
+      idx[face_axis_a(d)] = a + s.ng[face_axis_a(d)];
+      idx[face_axis_b(d)] = b + s.ng[face_axis_b(d)];
       // Low face: du = -(F_right - F_low) / dx gains F_low's change; a high face loses it.
       const Real scale = (side == 0 ? Real(1) : Real(-1)) / dx(p, d);
       for (int v = 0; v < nv; ++v) {

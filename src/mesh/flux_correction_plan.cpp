@@ -8,16 +8,13 @@
 #include <array>
 #include <map>
 
+#include "amr/face_axes.hpp"
 #include "mesh/peer_messages.hpp"
 #include "mesh/weighted_partition.hpp"
 
 namespace pbxshock {
 
 namespace {
-
-// The axes a face's indices a and b count along (as in kernels/amr/flux_correction.cpp).
-int axis_a(int dir) { return dir == 0 ? 1 : 0; }
-int axis_b(int dir) { return dir == 2 ? 1 : 2; }
 
 // One coarse face cell at a coarse-fine face, and the fine patch and lowest fine face over it.
 struct CoarseFineFace {
@@ -37,7 +34,7 @@ std::vector<CoarseFineFace> coarse_fine_faces(const Forest& tree, const PatchSha
       for (int fine : tree.neighbours(gid, offset)) {
         const LogicalLocation& floc = tree.leaf(fine);
         if (floc.level != loc.level + 1) continue;
-        const int A = axis_a(d), B = axis_b(d);
+        const int A = face_axis_a(d), B = face_axis_b(d);
         const int na = A < s.dim ? s.n[A] : 1, nb = B < s.dim ? s.n[B] : 1;
         // The fine face of a coarse face cell: twice its index on the finer level's grid,
         // counted from the fine patch's first cell. Across dir the grids agree (a face
