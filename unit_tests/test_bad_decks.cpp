@@ -97,6 +97,19 @@ TEST(BadDecks, EachIsRejectedWithItsOwnMessage) {
        "Output/hotspot_temperatures: 5 temperatures, at most 4"},
       {"hotspot_zero", deck("hotspot_zero").set("Output/hotspot_temperatures", "0").xml(),
        "Output/hotspot_temperatures: 0 K is not above 0 K"},
+      {"level_range", deck("level_range").set("Mesh/max_level", 4).xml(),
+       "Mesh/max_level: 4 is out of range; allowed: int in [0, 3]"},
+      {"refined_small_patch", deck("refined_small_patch").set("Mesh/max_level", 1).set("Mesh/patch_cells_x", 4).xml(),
+       "Mesh/patch_cells_x: 4 with Mesh/max_level 1; a refined mesh needs an even number of cells per patch"},
+      {"refine_nothing", deck("refine_nothing").set("Mesh/max_level", 2).set("Refinement/density_jump", 0.0).xml(),
+       "Refinement/density_jump: Mesh/max_level is 2 but every criterion is off and there is no static box"},
+      {"half_box", deck("half_box").set("Mesh/max_level", 1).set("Refinement/box_x_max", 0.5).xml(),
+       "Refinement/box_x_min: the static box needs box_<axis>_max > box_<axis>_min along each of the 2 axes"},
+      {"box_outside", deck("box_outside").set("Refinement/box_x_min", 2.0).set("Refinement/box_x_max", 3.0)
+                          .set("Refinement/box_y_max", 1.0).xml(),
+       "Refinement/box_x_min: the static box [2, 3] m lies outside the domain along x"},
+      {"coarsen_range", deck("coarsen_range").set("Refinement/coarsen_fraction", 1.0).xml(),
+       "Refinement/coarsen_fraction: 1 is out of range; allowed: double in (0, 1)"},
   };
   ASSERT_GE(cases.size(), 10u);
   for (const auto& c : cases) expect_rejected(c);

@@ -103,6 +103,9 @@ TEST(Restart, RefusesACheckpointWhosePatchesLieElsewhere) {
                               log);
     FAIL() << "the restart went ahead";
   } catch (const pbxshock::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("holds its patches in another order than this mesh"), std::string::npos) << e.what();
+    // The tree is rebuilt from the checkpoint's leaves first (a refined run's restart needs
+    // it): leaf (2, 0) lies outside a 2 x 3 grid. The row-order check behind it still catches
+    // a checkpoint whose leaves fit but whose rows are in another order.
+    EXPECT_NE(std::string(e.what()).find("do not form a tree of this deck's mesh"), std::string::npos) << e.what();
   }
 }

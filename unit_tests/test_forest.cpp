@@ -209,6 +209,52 @@ TEST(Forest, OctreeFaceNeighboursAreFourFinerLeaves) {
   EXPECT_EQ(f.neighbours(f.find(at(0, 1, 1, 1)), {-1, -1, -1}), std::vector<int>{f.find(at(1, 1, 1, 1))});
 }
 
+// A restart rebuilds its tree from a checkpoint's leaf list (ReplicatedForest::set_leaf_list).
+TEST(Forest, LeafListRebuildsTheSameTreeAndRejectsWhatIsNotOne) {
+  ReplicatedForest f(2, {3, 2, 1}, {false, false, false}, 2);
+  std::vector<int> flags(f.size(), 0);
+  flags[f.find(at(0, 1, 1))] = 1;
+  f.adapt(flags);
+  flags.assign(f.size(), 0);
+  flags[f.find(at(1, 3, 2))] = 1;
+  f.adapt(flags);
+  std::vector<LogicalLocation> leaves;
+  for (int g = 0; g < f.size(); ++g) leaves.push_back(f.leaf(g));
+  std::mt19937 shuffle_seed(7);
+  std::shuffle(leaves.begin(), leaves.end(), shuffle_seed);  // a file's order need not be the tree's
+  ReplicatedForest rebuilt(2, {3, 2, 1}, {false, false, false}, 2);
+  rebuilt.set_leaf_list(leaves);
+  ASSERT_EQ(rebuilt.size(), f.size());
+  for (int g = 0; g < f.size(); ++g) EXPECT_EQ(rebuilt.leaf(g), f.leaf(g)) << g;
+
+  auto rejects = [&](std::vector<LogicalLocation> bad, const char* what) {
+    ReplicatedForest t(2, {3, 2, 1}, {false, false, false}, 2);
+    EXPECT_THROW(t.set_leaf_list(std::move(bad)), std::invalid_argument) << what;
+  };
+  auto without = leaves;
+  without.pop_back();
+  rejects(without, "a gap");
+  auto overlapping = leaves;
+  overlapping.push_back(at(0, 1, 1));  // the refined root again, over its children
+  rejects(overlapping, "an overlap");
+  auto deep = leaves;
+  deep.push_back(at(3, 0, 0));
+  rejects(deep, "a level beyond max_level");
+  // Root (0, 0) refined twice in its corner, with its neighbours left on level 0: a gap of two
+  // levels across a face.
+  std::vector<LogicalLocation> unbalanced;
+  for (long x = 0; x < 3; ++x)
+    for (long y = 0; y < 2; ++y)
+      if (x != 0 || y != 0) unbalanced.push_back(at(0, x, y));
+  for (long x = 0; x < 2; ++x)
+    for (long y = 0; y < 2; ++y)
+      if (x != 1 || y != 1) unbalanced.push_back(at(1, x, y));
+  for (long x = 2; x < 4; ++x)
+    for (long y = 2; y < 4; ++y) unbalanced.push_back(at(2, x, y));
+  rejects(unbalanced, "unbalanced");
+  rejects({}, "no leaves");
+}
+
 TEST(Forest, RejectsKeysThatWouldOverflow) {
   // 2^11 root patches refined 10 times fill the 21 bits of an axis; 2^12 do not fit.
   EXPECT_THROW(ReplicatedForest(2, {1L << 12, 1, 1}, {false, false, false}, 10), std::invalid_argument);

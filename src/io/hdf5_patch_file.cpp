@@ -324,6 +324,38 @@ void write_patch_file(const std::string& path, const Mesh& mesh, const std::vect
   if (!all_ok(closed)) collective_failure(close_error);
 }
 
+std::vector<LogicalLocation> read_patch_locations(const std::string& path) {
+  QuietHdf5 quiet;
+  FileOp op(path, "read");
+  Handle fapl = mpio_access(op);
+  const hid_t file_id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.id());
+  fapl.close(op, "setting up MPI-IO");
+  if (file_id < 0) throw InputError("Output/restart_from: cannot open \"" + path + "\" as an HDF5 checkpoint");
+  Handle file(file_id, H5Fclose, Handle::file, op);
+  const hid_t patches_id = H5Gopen2(file.id(), "patches", H5P_DEFAULT);
+  if (patches_id < 0) throw RunError("restart: " + path + " has no /patches group");
+  Handle patches(patches_id, H5Gclose, Handle::object, op);
+  hsize_t total = 0;
+  {
+    const hid_t id = H5Dopen2(patches.id(), "level", H5P_DEFAULT);
+    if (id < 0) throw RunError("restart: dataset level is missing in " + path);
+    Handle dset(id, H5Dclose, Handle::object, op);
+    Handle space(op.run("making the dataspace of level", [&] { return H5Dget_space(dset.id()); }), H5Sclose,
+                 Handle::memory, op);
+    if (H5Sget_simple_extent_ndims(space.id()) != 1) throw RunError("restart: level has the wrong rank in " + path);
+    op.run("reading the dimensions of level", [&] { return H5Sget_simple_extent_dims(space.id(), &total, nullptr); });
+  }
+  std::vector<double> level(total), lx(3 * total);
+  read_rows(op, patches.id(), "level", {total}, 0, total, level.data());
+  read_rows(op, patches.id(), "logical_location", {total, 3}, 0, total, lx.data());
+  std::vector<LogicalLocation> leaves(total);
+  for (hsize_t p = 0; p < total; ++p) {
+    leaves[p].level = int(level[p]);
+    for (int d = 0; d < 3; ++d) leaves[p].lx[d] = long(lx[3 * p + d]);
+  }
+  return leaves;
+}
+
 std::map<std::string, double> read_patch_file(const std::string& path, const Mesh& mesh,
                                               const std::vector<PackField>& fields) {
   QuietHdf5 quiet;

@@ -28,4 +28,9 @@ void write_patch_file(const std::string& path, const Mesh& mesh, const std::vect
 std::map<std::string, double> read_patch_file(const std::string& path, const Mesh& mesh,
                                               const std::vector<PackField>& fields);
 
+// Every patch's logical location in a patch file, in its row order (collective: every rank
+// reads them all). A restart builds its mesh's tree from them. Throws InputError if the file
+// cannot be opened.
+std::vector<LogicalLocation> read_patch_locations(const std::string& path);
+
 }  // namespace pbxshock

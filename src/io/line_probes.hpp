@@ -1,5 +1,6 @@
 // Line probes: output fields sampled at equally spaced points along lines, every N steps,
-// into probe_<name>.csv (long format: one row per point per sample), for y-t diagrams.
+// into probe_<name>.csv (long format: one row per point per sample), for y-t diagrams. On a
+// refined mesh a point samples the cell of the leaf that holds it.
 #pragma once
 #include <functional>
 #include <memory>
@@ -22,6 +23,9 @@ class LinePlotProbes {
   // `fields` are the columns every point gets, in the order the sampler writes them.
   LinePlotProbes(const std::vector<ProbeSpec>& specs, const Mesh& mesh, const std::vector<OutputField>& fields,
                  const std::string& directory, long restart_step);
+  // Finds the cells anew, on a mesh that replaced the one they were found on (a regrid): each
+  // point samples the leaf that holds it, whatever its level.
+  void relocate(const Mesh& mesh);
   // Samples every probe due at this step (collective).
   void sample(long step, double time, const CellSampler& sampler);
 

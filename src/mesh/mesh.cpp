@@ -32,9 +32,12 @@ std::array<long, 3> root_patches(const MeshSpec& m) {
 }
 }  // namespace
 
+ReplicatedForest root_forest(const MeshSpec& spec, const BoundaryConditions& bc) {
+  return ReplicatedForest(spec.dim, root_patches(spec), {bc.periodic(0), bc.periodic(1), bc.periodic(2)}, spec.max_level);
+}
+
 Mesh::Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nranks, const VarLayout& vars)
-    : Mesh(spec, bc, rank, nranks, vars,
-           ReplicatedForest(spec.dim, root_patches(spec), {bc.periodic(0), bc.periodic(1), bc.periodic(2)}, 0)) {}
+    : Mesh(spec, bc, rank, nranks, vars, root_forest(spec, bc)) {}
 
 Mesh::Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nranks, const VarLayout& vars,
            ReplicatedForest tree, const std::vector<int>& partition)

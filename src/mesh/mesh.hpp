@@ -22,6 +22,8 @@ struct MeshSpec {
   // Ghost layers per patch side; 0 gives ENO3's 3. The ghost-fluid method needs more: its
   // probes read up to 6 cells from the ghost cell they fill (gfm/ghost_fluid_extension.hpp).
   int ghost_layers = 0;
+  // The deepest level a patch may be refined to (0: a uniform mesh); Mesh/max_level.
+  int max_level = 0;
 };
 
 // Messages to and from one other rank.
@@ -51,10 +53,14 @@ struct FluxCorrectionPlan {
   bool has_work() const { return map.size() > 0 || send_entries.extent(0) > 0; }
 };
 
+// The forest of spec's root patches, all of them leaves, that may refine to spec.max_level,
+// with the boundaries' periodic directions.
+ReplicatedForest root_forest(const MeshSpec& spec, const BoundaryConditions& bc);
+
 class Mesh {
  public:
   // vars: the layout of the state the halo exchange moves (its size and its stress components).
-  // Every patch on the root level.
+  // Every patch on the root level, in root_forest(spec, bc).
   Mesh(const MeshSpec& spec, const BoundaryConditions& bc, int rank, int nranks, const VarLayout& vars = VarLayout());
   // On a given forest, whose root grid must be the spec's (spec.cells / spec.patch_cells) and
   // whose periodic directions the boundaries'; its leaves may lie on several levels, each

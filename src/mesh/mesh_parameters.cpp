@@ -18,12 +18,16 @@ ListSpec mesh_parameters() {
     s.real(a + "_min", 0, "m", "Lower domain bound along " + a + ".");
     s.real(a + "_max", 1, "m", "Upper domain bound along " + a + ".");
   }
+  s.integer("max_level", 0, "Deepest refinement level (0: a uniform mesh; up to 3, four levels in all). Each level "
+            "halves the cell size; where patches refine is set by the Refinement sublist (docs/refinement.md). "
+            "Needs patch_cells even and at least 6 along each used axis.", 0, 3);
   return s;
 }
 
 MeshSpec read_mesh(const Teuchos::ParameterList& p) {
   MeshSpec m;
   m.dim = p.get<int>("dimensions");
+  m.max_level = p.get<int>("max_level");
   const char* axes[3] = {"x", "y", "z"};
   for (int d = 0; d < 3; ++d) {
     const std::string a = axes[d];
@@ -42,6 +46,10 @@ MeshSpec read_mesh(const Teuchos::ParameterList& p) {
     if (m.cells[d] % m.patch_cells[d] != 0)
       throw InputError("Mesh/patch_cells_" + a + ": " + std::to_string(m.patch_cells[d]) + " does not divide Mesh/cells_" +
                        a + " = " + std::to_string(m.cells[d]));
+    if (m.max_level > 0 && (m.patch_cells[d] % 2 != 0 || m.patch_cells[d] < 6))
+      throw InputError("Mesh/patch_cells_" + a + ": " + std::to_string(m.patch_cells[d]) + " with Mesh/max_level " +
+                       std::to_string(m.max_level) + "; a refined mesh needs an even number of cells per patch, at "
+                       "least 6 (twice the ghost layers), so that a coarse patch's ghosts lie in one finer neighbour");
     if (m.patch_cells[d] < 3)
       throw InputError("Mesh/patch_cells_" + a + ": " + std::to_string(m.patch_cells[d]) +
                        " is too small; ENO3 needs patches of at least 3 cells in each used direction");

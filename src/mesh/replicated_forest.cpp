@@ -49,6 +49,36 @@ void ReplicatedForest::set_leaves(std::vector<LogicalLocation> leaves) {
   for (int g = 0; g < size(); ++g) index_[leaves_[g]] = g;
 }
 
+void ReplicatedForest::set_leaf_list(std::vector<LogicalLocation> leaves) {
+  // Finest-level cells of the root grid, which the leaves must cover exactly.
+  const int finest = max_level_;
+  const std::uint64_t per_root = std::uint64_t(1) << (dim_ * finest);
+  const std::uint64_t domain = std::uint64_t(root_[0] * root_[1] * root_[2]) * per_root;
+  std::uint64_t covered = 0;
+  for (const auto& l : leaves) {
+    if (l.level < 0 || l.level > max_level_)
+      throw std::invalid_argument("ReplicatedForest: a leaf on level " + std::to_string(l.level) + " beyond 0.." +
+                                  std::to_string(max_level_));
+    const auto n = patches_at_level(l.level);
+    for (int d = 0; d < 3; ++d)
+      if (l.lx[d] < 0 || l.lx[d] >= n[d])
+        throw std::invalid_argument("ReplicatedForest: a leaf outside the domain on level " + std::to_string(l.level));
+    covered += std::uint64_t(1) << (dim_ * (finest - l.level));
+  }
+  set_leaves(std::move(leaves));
+  // Sorted by key, each leaf's block of finest-level keys must end before the next one starts
+  // (a leaf's descendants are one contiguous key range); with the covered volume equal to the
+  // domain's, the leaves then tile it.
+  for (int g = 0; g + 1 < size(); ++g) {
+    const std::uint64_t end = morton_key(leaves_[g], finest) + (std::uint64_t(1) << (dim_ * (finest - leaves_[g].level)));
+    if (end > morton_key(leaves_[g + 1], finest))
+      throw std::invalid_argument("ReplicatedForest: leaves " + std::to_string(g) + " and " + std::to_string(g + 1) +
+                                  " overlap");
+  }
+  if (covered != domain) throw std::invalid_argument("ReplicatedForest: the leaves do not cover the domain");
+  if (!is_balanced()) throw std::invalid_argument("ReplicatedForest: the leaves are not 2:1 balanced");
+}
+
 std::array<long, 3> ReplicatedForest::patches_at_level(int level) const {
   std::array<long, 3> n = root_;
   for (int d = 0; d < dim_; ++d) n[d] <<= level;

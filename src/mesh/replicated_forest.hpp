@@ -25,6 +25,10 @@ class ReplicatedForest : public Forest {
 
   // True when every pair of touching leaves (faces, edges, corners) differs by <= 1 level.
   bool is_balanced() const;
+  // Replaces the leaves by `leaves` in any order (a checkpoint's tree, io/checkpoint.hpp).
+  // Throws std::invalid_argument unless they tile the domain, without overlap, on levels
+  // 0 .. max_level, 2:1 balanced.
+  void set_leaf_list(std::vector<LogicalLocation> leaves);
 
  private:
   struct LocationHash {

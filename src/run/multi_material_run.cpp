@@ -203,4 +203,14 @@ void MultiMaterialRun::restarted(const RunClock& clock) {
   solver_->fill_ghosts();
 }
 
+std::vector<Pack5> MultiMaterialRun::regrid_state() {
+  throw std::logic_error("MultiMaterialRun: regridding a Materials run is not built");
+}
+void MultiMaterialRun::fill_state_ghosts() {
+  throw std::logic_error("MultiMaterialRun: regridding a Materials run is not built");
+}
+void MultiMaterialRun::adopt_regridded_state(const std::vector<Pack5>&) {
+  throw std::logic_error("MultiMaterialRun: regridding a Materials run is not built");
+}
+
 }  // namespace pbxshock

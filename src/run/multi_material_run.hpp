@@ -30,6 +30,11 @@ class MultiMaterialRun : public RunModel {
   std::vector<double> history_values() override;
   std::vector<PackField> checkpoint_fields() override;
   void restarted(const RunClock& clock) override;
+  // Not built: the ghost-fluid method on refined meshes (read_run_config refuses Materials
+  // with Mesh/max_level > 0, so these are never reached). Throw std::logic_error.
+  std::vector<Pack5> regrid_state() override;
+  void adopt_regridded_state(const std::vector<Pack5>& state) override;
+  void fill_state_ghosts() override;
 
   GhostFluidSolver& solver() { return *solver_; }
 

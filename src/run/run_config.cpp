@@ -19,6 +19,7 @@ ListSpec deck_schema() {
   s.sublist(time_parameters())
       .sublist(numerics_parameters())
       .sublist(mesh_parameters())
+      .sublist(refinement_parameters())
       .sublist(boundary_parameters())
       .sublist(material_parameters())
       .sublist(initial_condition_parameters())
@@ -57,6 +58,7 @@ RunConfig read_run_config(const Teuchos::ParameterList& user, Teuchos::Parameter
   c.time = read_time(p.sublist("Time"));
   c.scheme = read_numerics(p.sublist("Numerics"));
   c.mesh = read_mesh(p.sublist("Mesh"));
+  c.refinement = read_refinement(p.sublist("Refinement"), c.mesh);
   c.boundaries = read_boundaries(p.sublist("Boundary"), c.mesh.dim);
   c.geometry = read_geometry(p.sublist("Geometry"));
   const bool several = p.sublist("Materials").numParams() > 0;
@@ -65,6 +67,9 @@ RunConfig read_run_config(const Teuchos::ParameterList& user, Teuchos::Parameter
       throw InputError("Material: give either Material (one material filling the domain) or Materials (several), not both");
     if (user.isSublist("Initial Condition"))
       throw InputError("Initial Condition: with Materials, each material has its own (Materials/<name>/Initial Condition)");
+    if (c.mesh.max_level > 0)
+      throw InputError("Mesh/max_level: " + std::to_string(c.mesh.max_level) + " with Materials; the ghost-fluid "
+                       "method does not run on refined meshes yet, so a Materials deck needs a uniform mesh (max_level 0)");
     c.materials = read_materials(p.sublist("Materials"), c.geometry, c.mesh.dim, c.time.end_time);
     c.interfaces = read_interfaces(p.sublist("Interfaces"), c.materials);
     c.levelsets = read_levelset_control(p.sublist("Levelsets"));

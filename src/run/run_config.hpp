@@ -13,6 +13,7 @@
 #include "io/output_parameters.hpp"
 #include "mesh/boundary_parameters.hpp"
 #include "mesh/mesh_parameters.hpp"
+#include "mesh/refinement_parameters.hpp"
 #include "run/initial_condition_parameters.hpp"
 #include "run/materials_parameters.hpp"
 #include "run/time_parameters.hpp"
@@ -25,6 +26,7 @@ struct RunConfig {
   TimeControl time;
   SchemeParams scheme;
   MeshSpec mesh;
+  RefinementSpec refinement;  // used when mesh.max_level > 0
   BoundaryConditions boundaries;
   MaterialModel material;
   std::string material_summary;  // what the reader derived (lumped branches), for the log

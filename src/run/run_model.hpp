@@ -64,6 +64,14 @@ class RunModel {
   // does once they are read: ghosts refilled, counters set to the checkpoint's step.
   virtual std::vector<PackField> checkpoint_fields() = 0;
   virtual void restarted(const RunClock& clock) = 0;
+
+  // Adaptive refinement (mesh/regrid.hpp): handles to the packs of state a regrid carries onto
+  // the new leaves, and, on a model built anew on the regridded mesh, taking them over.
+  // The first pack's variable cons::density is the density (the refinement criterion reads it).
+  virtual std::vector<Pack5> regrid_state() = 0;
+  // Fills the ghost cells of every regrid_state() pack from the current interior.
+  virtual void fill_state_ghosts() = 0;
+  virtual void adopt_regridded_state(const std::vector<Pack5>& state) = 0;
 };
 
 }  // namespace pbxshock

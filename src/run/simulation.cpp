@@ -15,11 +15,15 @@
 
 #include "core/error.hpp"
 #include "core/mpi_broadcast.hpp"
+#include "core/variables.hpp"
 #include "io/hdf5_patch_file.hpp"
 #include "io/output_directory.hpp"
 #include "io/run_plots.hpp"
 #include "io/text_file.hpp"
 #include "io/xdmf.hpp"
+#include "amr/refinement_indicator.hpp"
+#include "mesh/refinement_flags.hpp"
+#include "mesh/regrid.hpp"
 #include "run/memory_estimate.hpp"
 #include "run/multi_material_run.hpp"
 #include "run/preflight.hpp"
@@ -55,6 +59,7 @@ Simulation::Simulation(const RunConfig& config, const Teuchos::ParameterList& de
     model_->restarted(clock_);
   } else {
     model_->set_initial_state();
+    refine_initial_mesh();
   }
 
   if (is_root()) {
@@ -87,9 +92,9 @@ void Simulation::allocate() {
   // allocations make no MPI calls, so every rank reaches the agreement below.
   std::string failure;
   try {
-    mesh_ = std::make_unique<Mesh>(config_.mesh, config_.boundaries, mpi_rank(), mpi_size(), halo_layout(config_));
-    if (config_.materials.empty()) model_ = std::make_unique<SingleMaterialRun>(config_, *mesh_);
-    else model_ = std::make_unique<MultiMaterialRun>(config_, *mesh_);
+    mesh_ = std::make_unique<Mesh>(config_.mesh, config_.boundaries, mpi_rank(), mpi_size(), halo_layout(config_),
+                                   initial_tree());
+    model_ = make_model(*mesh_);
   } catch (const std::exception& e) {
     // std::bad_alloc from the host containers; Kokkos turns its own failed allocation into a
     // std::runtime_error ("Kokkos failed to allocate memory for label ..."). Anything else
@@ -104,6 +109,82 @@ void Simulation::allocate() {
   }
   failure = first_rank_text(failure);
   if (!failure.empty()) throw InputError(failure);
+}
+
+ReplicatedForest Simulation::initial_tree() const {
+  ReplicatedForest tree = root_forest(config_.mesh, config_.boundaries);
+  const std::string& from = config_.output.restart_from;
+  if (from.empty()) return tree;
+  // A restart continues on the checkpoint's tree (refined or not; the rank count may differ).
+  try {
+    tree.set_leaf_list(read_patch_locations(from));
+  } catch (const std::invalid_argument& e) {
+    throw InputError("Output/restart_from: the patches of \"" + from + "\" do not form a tree of this deck's mesh (" +
+                     e.what() + "); restart with the deck that wrote it (Mesh and its max_level as they were)");
+  }
+  return tree;
+}
+
+std::unique_ptr<RunModel> Simulation::make_model(Mesh& mesh) const {
+  if (config_.materials.empty()) return std::make_unique<SingleMaterialRun>(config_, mesh);
+  return std::make_unique<MultiMaterialRun>(config_, mesh);
+}
+
+std::vector<int> Simulation::regrid_flags() {  // every patch's, by gid
+  const RefinementSpec& r = config_.refinement;
+  RefinementCriteria c;
+  if (r.density_jump > 0) c.density_var = cons::density, c.density_jump = r.density_jump;
+  if (r.pressure_jump > 0) c.pressure_field = field_index("pressure"), c.pressure_jump = r.pressure_jump;
+  if (r.temperature > 0) c.temperature_field = field_index("temperature"), c.temperature = r.temperature;
+  model_->compute_output_fields();
+  model_->fill_state_ghosts();
+  const RealView1 scores = refinement_scores(mesh_->shape(), model_->regrid_state()[0], model_->output_field_pack(), c);
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), scores);
+  std::vector<double> local(h.data(), h.data() + h.extent(0));
+  return refinement_flags(*mesh_, local, r);
+}
+
+bool Simulation::regrid_mesh(bool carry_state) {
+  const std::vector<int> all_flags = regrid_flags();
+  // Flags the forest would withdraw (a family not all agreeing to coarsen) change nothing: try
+  // them on a copy of the tree first, the same on every rank, and keep the mesh, its solver
+  // and their views when no leaf would change.
+  ReplicatedForest trial = mesh_->replicated_tree();
+  bool changes = false;
+  for (const LeafSource& source : trial.adapt(all_flags)) changes = changes || source.origin != LeafOrigin::kept;
+  if (!changes) return false;
+  std::vector<int> flags;
+  for (int g : mesh_->local_gids()) flags.push_back(all_flags[g]);
+  std::vector<Pack5> state = carry_state ? model_->regrid_state() : std::vector<Pack5>();
+  std::vector<RegridPack> packs;
+  for (auto& pack : state) packs.push_back({&pack, ProlongationSlope::minmod});
+  RegridResult result = regrid(*mesh_, flags, packs);
+  // The model holds the old mesh by reference: it goes first. The new one is built on the new
+  // mesh, as a restart from a checkpoint of this step builds it.
+  model_.reset();
+  mesh_ = std::move(result.mesh);
+  model_ = make_model(*mesh_);
+  if (carry_state) model_->adopt_regridded_state(state);
+  if (probes_) probes_->relocate(*mesh_);
+  ++regrids_;
+  return true;
+}
+
+void Simulation::refine_initial_mesh() {
+  // Each regrid refines one level at most: refine, set the initial state again on the finer
+  // cells (exact, not prolonged), until nothing changes or max_level is reached everywhere.
+  for (int round = 0; round < config_.mesh.max_level; ++round) {
+    if (!regrid_mesh(false)) break;
+    model_->set_initial_state();
+  }
+}
+
+std::string Simulation::patches_per_level() const {
+  std::vector<long> count(mesh_->tree().max_level() + 1, 0);
+  for (int g = 0; g < mesh_->tree().size(); ++g) ++count[mesh_->tree().leaf(g).level];
+  std::string text;
+  for (size_t l = 0; l < count.size(); ++l) text += (l ? "/" : "") + std::to_string(count[l]);
+  return text;
 }
 
 Simulation::~Simulation() = default;
@@ -141,6 +222,21 @@ void Simulation::write_fields(bool scheduled) {
     if (ends_with("velocity_y") && mesh_->shape().dim < 2) continue;
     names.push_back(name);
     fields.push_back(std::move(field));
+  }
+  if (mesh_->tree().max_level() > 0) {
+    // Each cell's refinement level, for ParaView (a dump-time pack of one variable).
+    const auto& sh = mesh_->shape();
+    Pack5 level("level_field", mesh_->num_local(), 1, sh.total(2), sh.total(1), sh.total(0));
+    auto h = Kokkos::create_mirror_view(level);
+    for (int lp = 0; lp < mesh_->num_local(); ++lp) {
+      const Real value = Real(mesh_->tree().leaf(mesh_->local_gids()[lp]).level);
+      for (int k = 0; k < sh.total(2); ++k)
+        for (int j = 0; j < sh.total(1); ++j)
+          for (int i = 0; i < sh.total(0); ++i) h(lp, 0, k, j, i) = value;
+    }
+    Kokkos::deep_copy(level, h);
+    names.push_back("level");
+    fields.push_back({"level", level, 0});
   }
   const std::string h5 = numbered("fields", clock_.field_index, ".h5");
   try {
@@ -181,14 +277,15 @@ void Simulation::sample_probes() {
 void Simulation::progress_line(double dt, double wall_now) {
   if (!is_root()) return;
   const double wall = wall_now - progress_last_wall_;
-  const long steps = clock_.step - progress_last_step_;
-  const double rate = wall > 0 ? double(mesh_->global_cells()) * steps / wall : 0;
+  const double rate = wall > 0 ? double(cell_updates_ - progress_last_updates_) / wall : 0;
   const double sim_rate = wall > 0 ? (clock_.time - progress_last_time_) / wall : 0;
   const double eta = sim_rate > 0 ? (config_.time.end_time - clock_.time) / sim_rate : 0;
   log_ << "step " << std::setw(7) << clock_.step << "  t " << std::scientific << std::setprecision(4) << clock_.time
-       << " s  dt " << dt << " s  " << std::setprecision(2) << rate << " cell-updates/s  ETA " << std::fixed
+       << " s  dt " << dt << " s  " << std::setprecision(2) << rate << " cell-updates/s"
+       << (mesh_->tree().max_level() > 0 ? "  patches per level " + patches_per_level() : std::string()) << "  ETA "
+       << std::fixed
        << std::setprecision(1) << eta << " s" << std::defaultfloat << std::endl;
-  progress_last_step_ = clock_.step;
+  progress_last_updates_ = cell_updates_;
   progress_last_wall_ = wall_now;
   progress_last_time_ = clock_.time;
 }
@@ -209,7 +306,11 @@ RunSummary Simulation::run_steps() {
   const bool restart = !oc.restart_from.empty();
   if (is_root())
     log_ << "pbxshock: " << mesh_->global_cells() << " cells in " << mesh_->tree().size() << " patches of "
-         << mesh_->shape().n[0] << "x" << mesh_->shape().n[1] << "x" << mesh_->shape().n[2] << ", " << mpi_size()
+         << mesh_->shape().n[0] << "x" << mesh_->shape().n[1] << "x" << mesh_->shape().n[2]
+         << (mesh_->tree().max_level() > 0 ? " (per level " + patches_per_level() + ", regrid every " +
+                                                 std::to_string(config_.refinement.regrid_every) + " steps)"
+                                           : std::string())
+         << ", " << mpi_size()
          << " rank(s), " << ExecSpace::name() << " with concurrency " << ExecSpace().concurrency()
          << (restart ? ", restarted at step " + std::to_string(clock_.step) : std::string()) << std::endl;
   if (is_root() && !config_.material_summary.empty()) log_ << "pbxshock: " << config_.material_summary << std::endl;
@@ -224,9 +325,10 @@ RunSummary Simulation::run_steps() {
   }
   const double start = wall_clock();
   progress_last_wall_ = start;
-  progress_last_step_ = clock_.step;
   progress_last_time_ = clock_.time;
   const long first_step = clock_.step;
+  cell_updates_ = 0;
+  progress_last_updates_ = 0;
   RunSummary summary;
   summary.stop_reason = "reached end_time";
   double dt = 0;
@@ -255,6 +357,10 @@ RunSummary Simulation::run_steps() {
                                number_text(clock_.time) + " s; that state is in " + path(numbered("fields", index, ".xmf")));
     }
     ++clock_.step;
+    cell_updates_ += double(mesh_->global_cells());
+    // Before this step's outputs: a checkpoint of this step then holds the regridded mesh, and
+    // a restart from it goes on as this run does.
+    if (config_.mesh.max_level > 0 && clock_.step % config_.refinement.regrid_every == 0) regrid_mesh(true);
     fields_current = false;
     if (clock_.time >= clock_.next_field_time && clock_.time < tc.end_time) { write_fields(); fields_current = true; }
     if (clock_.step % oc.history_every == 0) write_history_row(dt);
@@ -268,11 +374,12 @@ RunSummary Simulation::run_steps() {
   write_checkpoint_now(numbered("checkpoint", clock_.step, ".h5"));
   summary.steps = clock_.step - first_step;
   summary.wall_seconds = wall_clock() - start;
-  summary.cell_updates_per_second =
-      summary.wall_seconds > 0 ? double(mesh_->global_cells()) * summary.steps / summary.wall_seconds : 0;
+  summary.cell_updates_per_second = summary.wall_seconds > 0 ? cell_updates_ / summary.wall_seconds : 0;
+  summary.cell_updates = cell_updates_;
   if (is_root())
     log_ << "pbxshock: " << summary.stop_reason << " at t = " << std::setprecision(6) << clock_.time << " s after " << clock_.step << " steps ("
-         << summary.steps << " in this run) in " << std::fixed << std::setprecision(2) << summary.wall_seconds << " s, "
+         << summary.steps << " in this run" << (regrids_ ? ", " + std::to_string(regrids_) + " regrids" : std::string())
+         << ") in " << std::fixed << std::setprecision(2) << summary.wall_seconds << " s, "
          << std::scientific << summary.cell_updates_per_second << " cell-updates/s" << std::defaultfloat
          << "\npbxshock: outputs in " << oc.directory << "/ (fields_*.h5 + .xmf, history.csv, "
          << (oc.probes.empty() ? "" : "probe_*.csv, ") << "checkpoint_" << std::setw(6) << std::setfill('0') << clock_.step

@@ -19,7 +19,8 @@ namespace pbxshock {
 struct RunSummary {
   long steps = 0;           // steps taken by this invocation
   double wall_seconds = 0;
-  double cell_updates_per_second = 0;
+  double cell_updates_per_second = 0;  // real cells updated per wall second, over every rank
+  double cell_updates = 0;             // real cells updated by this invocation (a refined mesh's vary)
   std::string stop_reason;
 };
 
@@ -52,6 +53,16 @@ class Simulation {
   void write_checkpoint_now(const std::string& name);
   void sample_probes();
   void progress_line(double dt, double wall_now);
+  // The tree a run starts on: the deck's root patches, or a restart's checkpoint's leaves.
+  ReplicatedForest initial_tree() const;
+  std::unique_ptr<RunModel> make_model(Mesh& mesh) const;
+  // Adaptive refinement (Mesh/max_level > 0): one regrid by the Refinement criteria, the
+  // model rebuilt on the new mesh, with its state carried over (or not: the initial state is
+  // set again). Collective; false when no patch changed (the mesh is then kept).
+  bool regrid_mesh(bool carry_state);
+  std::vector<int> regrid_flags();
+  void refine_initial_mesh();
+  std::string patches_per_level() const;  // "12/40/96": leaves on levels 0, 1, 2
   bool is_root() const { return mesh_->rank() == 0; }
   std::string path(const std::string& file) const { return config_.output.directory + "/" + file; }
 
@@ -62,7 +73,8 @@ class Simulation {
   RunClock clock_;
   std::unique_ptr<CsvSeries> history_;
   std::unique_ptr<LinePlotProbes> probes_;
-  long progress_last_step_ = 0;
+  long regrids_ = 0;
+  double cell_updates_ = 0, progress_last_updates_ = 0;
   double progress_last_wall_ = 0, progress_last_time_ = 0;
 };
 

@@ -3,6 +3,8 @@
 
 #include <mpi.h>
 
+#include <stdexcept>
+
 #include "ic/set_initial_state.hpp"
 #include "reduce/reaction_totals.hpp"
 #include "reduce/totals.hpp"
@@ -56,6 +58,11 @@ std::vector<double> SingleMaterialRun::history_values() {
   v.push_back(max_T);
   v.insert(v.end(), hot_total.begin(), hot_total.end());
   return v;
+}
+
+void SingleMaterialRun::adopt_regridded_state(const std::vector<Pack5>& state) {
+  if (state.size() != 1) throw std::logic_error("SingleMaterialRun::adopt_regridded_state: one pack, the conserved state");
+  Kokkos::deep_copy(solver_.conserved(), state[0]);  // same shape: both span this mesh's local patches
 }
 
 std::vector<PackField> SingleMaterialRun::checkpoint_fields() { return conserved_checkpoint_fields(solver_.conserved()); }

@@ -1,0 +1,31 @@
+// The refinement indicator of each patch: how far its cells exceed the deck's refinement
+// thresholds (Refinement: density and pressure jumps between neighbouring cells, which mark
+// shocks and contacts, and the temperature, which marks reaction fronts). A score above 1
+// asks for the finest level; the regrid (src/mesh/refinement_flags.hpp) turns scores into
+// flags.
+#pragma once
+#include "core/patch_shape.hpp"
+#include "core/types.hpp"
+
+namespace pbxshock {
+
+// What the criteria read and their thresholds. The density comes from the state pack with its
+// ghost cells filled (variable density_var), so that a jump across a patch face counts: an
+// initial discontinuity on a patch face would otherwise be seen by neither patch. Pressure and
+// temperature come from the output fields (their index in the pack; -1: criterion off), inside
+// each patch. A criterion whose threshold is 0 is off.
+struct RefinementCriteria {
+  int density_var = -1, pressure_field = -1, temperature_field = -1;
+  Real density_jump = 0;   // relative: |rho_a - rho_b| / min(rho_a, rho_b)
+  Real pressure_jump = 0;  // Pa: |p_a - p_b|
+  Real temperature = 0;    // K: T itself
+};
+
+// Per patch: the largest of indicator / threshold over the criteria that are on (0 when none
+// is), over its interior cells: the density jump to each face neighbour of `state` (ghosts
+// included: at the domain boundary, the boundary's ghost state), the pressure jump to each
+// face neighbour inside the patch in `fields` (patch, field, k, j, i), the temperature.
+RealView1 refinement_scores(const PatchShape& shape, const Pack5& state, const Pack5& fields,
+                            const RefinementCriteria& criteria);
+
+}  // namespace pbxshock

@@ -1,0 +1,64 @@
+// Deck interface of adaptive refinement (docs/refinement.md, "Refinement in a run").
+#include "mesh/refinement_parameters.hpp"
+
+#include "core/error.hpp"
+
+namespace pbxshock {
+
+ListSpec refinement_parameters() {
+  ListSpec s;
+  s.name = "Refinement";
+  s.doc = "Adaptive refinement, used when Mesh/max_level > 0: every regrid_every steps each patch whose cells exceed "
+          "a threshold (or that lies in the static box) is refined one level, up to max_level, together with the "
+          "patches around it; a family of patches whose cells are all below coarsen_fraction of every threshold is "
+          "coarsened one level. The initial state is refined the same way before the first step.";
+  s.integer("regrid_every", 5, "Steps between regrids. A front must not cross a patch's ghost layers between two "
+            "regrids; at CFL 0.5 that is about 6 steps.", 1, 1000000)
+      .real("density_jump", 0.1, "", "Relative density jump |rho_a - rho_b| / min(rho_a, rho_b) between neighbouring "
+            "cells above which a patch is refined (shocks, contacts; 0: off).", 0)
+      .real("pressure_jump", 0, "Pa", "Pressure difference between neighbouring cells above which a patch is refined "
+            "(0: off).", 0)
+      .real("temperature", 0, "K", "Temperature above which a patch is refined (hotspots, reaction fronts; 0: off).", 0)
+      .real("coarsen_fraction", 0.25, "", "A patch may be coarsened when every criterion is below this fraction of "
+            "its threshold (hysteresis between refining and coarsening).", 0, 1, true, true);
+  const char* axes[3] = {"x", "y", "z"};
+  for (int d = 0; d < 3; ++d) {
+    const std::string a = axes[d];
+    s.real("box_" + a + "_min", 0, "m", "Lower bound along " + a + " of a static region kept on the finest level "
+           "(the box is off unless box_" + a + "_max > box_" + a + "_min along every axis the mesh uses).")
+        .real("box_" + a + "_max", 0, "m", "Upper bound along " + a + " of the static region.");
+  }
+  return s;
+}
+
+RefinementSpec read_refinement(const Teuchos::ParameterList& p, const MeshSpec& mesh) {
+  RefinementSpec r;
+  r.regrid_every = p.get<int>("regrid_every");
+  r.density_jump = p.get<double>("density_jump");
+  r.pressure_jump = p.get<double>("pressure_jump");
+  r.temperature = p.get<double>("temperature");
+  r.coarsen_fraction = p.get<double>("coarsen_fraction");
+  const char* axes[3] = {"x", "y", "z"};
+  bool any_box = false, whole_box = true;
+  for (int d = 0; d < 3; ++d) {
+    r.box_lo[d] = p.get<double>(std::string("box_") + axes[d] + "_min");
+    r.box_hi[d] = p.get<double>(std::string("box_") + axes[d] + "_max");
+    if (d >= mesh.dim) continue;
+    any_box = any_box || r.box_hi[d] != r.box_lo[d];
+    whole_box = whole_box && r.box_hi[d] > r.box_lo[d];
+  }
+  if (any_box && !whole_box)
+    throw InputError("Refinement/box_x_min: the static box needs box_<axis>_max > box_<axis>_min along each of the " +
+                     std::to_string(mesh.dim) + " axes the mesh uses");
+  r.has_box = any_box;
+  for (int d = 0; r.has_box && d < mesh.dim; ++d)
+    if (r.box_hi[d] <= mesh.lo[d] || r.box_lo[d] >= mesh.hi[d])
+      throw InputError(std::string("Refinement/box_") + axes[d] + "_min: the static box [" + number_text(r.box_lo[d]) +
+                       ", " + number_text(r.box_hi[d]) + "] m lies outside the domain along " + axes[d]);
+  if (mesh.max_level > 0 && r.density_jump == 0 && r.pressure_jump == 0 && r.temperature == 0 && !r.has_box)
+    throw InputError("Refinement/density_jump: Mesh/max_level is " + std::to_string(mesh.max_level) +
+                     " but every criterion is off and there is no static box, so nothing would ever refine");
+  return r;
+}
+
+}  // namespace pbxshock

@@ -1,0 +1,219 @@
+// Whole runs on an adaptive mesh (Mesh/max_level, Refinement):
+//  - Sod in 1D on 3 levels follows its shock and contact with the finest cells, matches the
+//    uniform run at the finest spacing in L1(rho) within 10 % for fewer cell-updates, keeps
+//    its mass through every regrid, and its probe samples every point whatever the level;
+//  - a 2D periodic blast on 3 levels keeps mass and energy to round-off through the regrids,
+//    and a restart from a checkpoint taken at a regrid step ends bit for bit where the
+//    uninterrupted run does, on the same tree.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "exact_riemann.hpp"
+#include "run_helpers.hpp"
+#include "test_paths.hpp"
+#include "three_phase_deck.hpp"
+
+using testing_helpers::test_output_path;
+
+namespace {
+
+const exact::State sod_left{1.0, 0.0, 1.0}, sod_right{0.125, 0.0, 0.1};
+
+testing_helpers::DeckBuilder sod_deck(const std::string& dir, int cells, int patch_cells, int max_level) {
+  auto d = testing_helpers::small_deck(dir)
+               .set("Time/end_time", 0.2)
+               .set("Mesh/dimensions", 1)
+               .set("Mesh/cells_x", cells)
+               .erase("Mesh/cells_y")
+               .set("Mesh/patch_cells_x", patch_cells)
+               .set("Initial Condition/type", "shock_tube")
+               .set("Initial Condition/Shock Tube/position", 0.5)
+               .set("Initial Condition/Shock Tube/low_density", sod_left.rho)
+               .set("Initial Condition/Shock Tube/low_pressure", sod_left.p)
+               .set("Initial Condition/Shock Tube/high_density", sod_right.rho)
+               .set("Initial Condition/Shock Tube/high_pressure", sod_right.p)
+               .set("Probes/tube/start_x", 0.0005)
+               .set("Probes/tube/end_x", 0.9995)
+               .set("Probes/tube/points", 200)
+               .set("Probes/tube/every", 10);
+  if (max_level > 0) d.set("Mesh/max_level", max_level);
+  return d;
+}
+
+// L1 of the density error over the tube, each cell weighted by its own width.
+double sod_l1(pbxshock::Simulation& sim) {
+  const exact::RiemannSolution exact(sod_left, sod_right, 1.4, 0.0);
+  auto h = sim.host_output_fields();
+  const auto& s = sim.mesh().shape();
+  double l1 = 0;
+  for (int p = 0; p < sim.mesh().num_local(); ++p) {
+    const auto& g = sim.mesh().geometry(p);
+    for (int i = s.begin(0); i < s.end(0); ++i) {
+      const double x = g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0];
+      l1 += std::fabs(h(p, 0, 0, 0, i) - exact.sample((x - 0.5) / 0.2).rho) * g.dx[0];
+    }
+  }
+  return testing_helpers::global_sum(l1);
+}
+
+// The level of the leaf that holds x (1D).
+int level_at(pbxshock::Simulation& sim, double x) {
+  int level = -1;
+  for (int p = 0; p < sim.mesh().num_local(); ++p) {
+    const auto& g = sim.mesh().geometry(p);
+    if (x >= g.x0[0] && x < g.x0[0] + sim.mesh().shape().n[0] * g.dx[0])
+      level = sim.mesh().tree().leaf(sim.mesh().local_gids()[p]).level;
+  }
+  int all = -1;
+  MPI_Allreduce(&level, &all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  return all;
+}
+
+}  // namespace
+
+TEST(AdaptiveRun, SodFollowsItsWavesOnTheFinestLevel) {
+  std::ostringstream log;
+  // 100 base cells in patches of 10, refined twice: 400 cells at the finest, as the uniform run.
+  auto adaptive = testing_helpers::run_deck(sod_deck("adaptive_sod", 100, 10, 2), log);
+  const long adaptive_steps = adaptive->clock().step;
+  auto uniform = testing_helpers::run_deck(sod_deck("adaptive_sod_uniform", 400, 10, 0), log);
+  const double e_adaptive = sod_l1(*adaptive), e_uniform = sod_l1(*uniform);
+  // Exact solution (Toro, Table 4.2): shock at x = 0.5 + 1.7522 t, contact at 0.5 + 0.9275 t.
+  const double shock = 0.5 + 1.75216 * 0.2, contact = 0.5 + 0.92745 * 0.2;
+  EXPECT_EQ(level_at(*adaptive, shock), 2);
+  EXPECT_EQ(level_at(*adaptive, contact), 2);
+  // Far from every wave the mesh has coarsened back: the left state (x < 0.26 - buffer).
+  EXPECT_EQ(level_at(*adaptive, 0.05), 0);
+  std::cout << "Sod L1(rho) at t = 0.2: adaptive (3 levels, finest 400 cells) " << e_adaptive << ", uniform 400 cells "
+            << e_uniform << "; steps " << adaptive_steps << " and " << uniform->clock().step << std::endl;
+  // The bound: within 10 % of the uniform run at the finest spacing.
+  EXPECT_LT(e_adaptive, 1.10 * e_uniform);
+
+  // Mass through every regrid: no wave reaches the ends by t = 0.2, so the tube's mass is
+  // unchanged but for round-off (a regrid that lost or made mass would show at 1e-4 or more).
+  const auto rows = testing_helpers::csv_rows(test_output_path("adaptive_sod/history.csv"));
+  ASSERT_GT(rows.size(), 10u);
+  EXPECT_NEAR(rows.back()[3], rows.front()[3], 1e-13 * rows.front()[3]);
+
+  // The probe's points on every level: each holds the density of the cell there (within the
+  // tube's range; a point no leaf claimed would read 0).
+  const auto probe = testing_helpers::csv_rows(test_output_path("adaptive_sod/probe_tube.csv"));
+  ASSERT_GE(probe.size(), 200u);
+  for (size_t r = probe.size() - 200; r < probe.size(); ++r) {
+    EXPECT_GE(probe[r][6], 0.12) << "x = " << probe[r][3];
+    EXPECT_LE(probe[r][6], 1.0 + 1e-9) << "x = " << probe[r][3];
+  }
+}
+
+TEST(AdaptiveRun, CellUpdatesCountRealCellsOnEveryLevel) {
+  std::ostringstream log;
+  auto deck = sod_deck("adaptive_sod_updates", 100, 10, 2).set("Output/progress_every", 50);
+  Teuchos::ParameterList defaulted;
+  const auto config = pbxshock::read_run_config(deck.list(), &defaulted);
+  pbxshock::Simulation sim(config, defaulted, log);
+  const auto summary = sim.run();
+  // The summary counts each step's real cells; with 400 cells on the finest level the uniform
+  // run would update 400 per step. Fewer here: much of the tube stays coarse.
+  const double uniform_updates = 400.0 * double(summary.steps);
+  std::cout << "Sod on 3 levels: " << summary.cell_updates << " cell-updates, " << uniform_updates / summary.cell_updates
+            << "x fewer than the uniform mesh of the finest spacing" << std::endl;
+  EXPECT_LT(summary.cell_updates, 0.75 * uniform_updates);
+  EXPECT_GT(summary.cell_updates, 100.0 * double(summary.steps));  // at least the base level every step
+  EXPECT_NE(log.str().find("patches per level"), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find("regrids"), std::string::npos) << log.str();
+}
+
+namespace {
+
+testing_helpers::DeckBuilder adaptive_blast_deck(const std::string& dir) {
+  return testing_helpers::small_deck(dir)
+      .set("Time/end_time", 0.08)
+      .set("Mesh/cells_x", 48)
+      .set("Mesh/cells_y", 32)
+      .set("Mesh/patch_cells_x", 8)
+      .set("Mesh/patch_cells_y", 8)
+      .set("Mesh/max_level", 2)
+      .set("Refinement/regrid_every", 4)
+      .set("Refinement/density_jump", 0.15)
+      .set("Boundary/x_low", "periodic")
+      .set("Boundary/x_high", "periodic")
+      .set("Boundary/y_low", "periodic")
+      .set("Boundary/y_high", "periodic")
+      .set("Initial Condition/type", "quadrants")
+      .set("Initial Condition/Quadrants/x_split", 0.37)
+      .set("Initial Condition/Quadrants/y_split", 0.61)
+      .set("Initial Condition/Quadrants/NE_density", 1.5)
+      .set("Initial Condition/Quadrants/NE_pressure", 1.5)
+      .set("Initial Condition/Quadrants/NW_density", 0.5)
+      .set("Initial Condition/Quadrants/NW_pressure", 0.3)
+      .set("Initial Condition/Quadrants/SW_density", 0.2)
+      .set("Initial Condition/Quadrants/SW_pressure", 0.1)
+      .set("Initial Condition/Quadrants/SE_density", 1.0)
+      .set("Initial Condition/Quadrants/SE_pressure", 2.0);
+}
+
+std::vector<pbxshock::LogicalLocation> leaves(pbxshock::Simulation& sim) {
+  std::vector<pbxshock::LogicalLocation> l;
+  for (int g = 0; g < sim.mesh().tree().size(); ++g) l.push_back(sim.mesh().tree().leaf(g));
+  return l;
+}
+
+}  // namespace
+
+TEST(AdaptiveRun, PeriodicBlastConservesThroughRegridsAndRestartsBitForBit) {
+  std::ostringstream log;
+  auto full = testing_helpers::run_deck(adaptive_blast_deck("adaptive_blast").set("Output/checkpoint_every", 12), log);
+  const long steps = full->clock().step;
+  ASSERT_GT(steps, 24);
+  // The mesh did adapt: the finest level is in use, and not everywhere.
+  int finest = 0;
+  for (const auto& l : leaves(*full)) finest = std::max(finest, l.level);
+  EXPECT_EQ(finest, 2);
+  EXPECT_LT(full->mesh().tree().size(), 6 * 4 * 16);
+  // Periodic: mass and energy are those of the initial state, to round-off, through every
+  // regrid (flux correction at coarse-fine faces, conservative prolongation and restriction).
+  const auto rows = testing_helpers::csv_rows(test_output_path("adaptive_blast/history.csv"));
+  for (int c : {3, 7})
+    for (const auto& r : rows)
+      EXPECT_NEAR(r[c], rows.front()[c], 1e-12 * std::fabs(rows.front()[c])) << "column " << c << " step " << r[0];
+
+  // Step 12 is a regrid step (every 4): the checkpoint holds the regridded tree.
+  auto resumed = testing_helpers::run_deck(
+      adaptive_blast_deck("adaptive_blast").set("Output/restart_from", test_output_path("adaptive_blast/checkpoint_000012.h5")),
+      log);
+  EXPECT_EQ(resumed->clock().step, steps);
+  EXPECT_EQ(resumed->clock().time, full->clock().time);
+  EXPECT_EQ(leaves(*resumed), leaves(*full));
+  const auto a = testing_helpers::checkpoint_state(*full), b = testing_helpers::checkpoint_state(*resumed);
+  ASSERT_EQ(a.size(), b.size());
+  long differ = 0;
+  for (size_t n = 0; n < a.size(); ++n) differ += a[n] != b[n];
+  EXPECT_EQ(differ, 0);
+}
+
+TEST(AdaptiveRun, RestartRefusesACheckpointOfAnotherTree) {
+  std::ostringstream log;
+  testing_helpers::run_deck(adaptive_blast_deck("adaptive_blast_other").set("Time/max_steps", 8), log);
+  // The same deck without refinement: its root grid matches, its levels do not.
+  auto uniform = adaptive_blast_deck("adaptive_blast_other")
+                     .set("Mesh/max_level", 0)
+                     .set("Output/restart_from", test_output_path("adaptive_blast_other/checkpoint_000008.h5"));
+  try {
+    testing_helpers::run_deck(uniform, log);
+    FAIL() << "restart accepted";
+  } catch (const pbxshock::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("do not form a tree of this deck's mesh"), std::string::npos) << e.what();
+  }
+}
+
+TEST(AdaptiveRun, MaterialsDecksRefuseRefinementUntilTheGhostFluidMethodRunsOnIt) {
+  try {
+    pbxshock::read_run_config(testing_helpers::three_phase_deck("adaptive_materials").set("Mesh/max_level", 1).list());
+    FAIL() << "accepted";
+  } catch (const pbxshock::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("Mesh/max_level: 1 with Materials"), std::string::npos) << e.what();
+  }
+}

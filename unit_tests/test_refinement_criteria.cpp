@@ -1,0 +1,124 @@
+// The refinement criteria of a run (Refinement sublist): the per-patch scores of the
+// indicator kernel against values worked out by hand on small fields, and the flags decided
+// from them: a hot patch refines with the patches that touch it (the one-patch buffer), the
+// static box refines what it touches, and fine patches coarsen only below the hysteresis band.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "amr/refinement_indicator.hpp"
+#include "gas_box.hpp"
+#include "mesh/refinement_flags.hpp"
+
+using namespace pbxshock;
+
+namespace {
+
+LogicalLocation at(int level, long x, long y) {
+  LogicalLocation l;
+  l.level = level;
+  l.lx = {x, y, 0};
+  return l;
+}
+
+}  // namespace
+
+TEST(RefinementCriteria, ScoresAreTheLargestExcessOverEachThreshold) {
+  PatchShape s;
+  s.dim = 2;
+  s.n[0] = s.n[1] = 8;
+  s.ng[0] = s.ng[1] = 3;
+  const int rho = 0, p = 1, T = 2;
+  // The density comes from a state pack with its ghosts, the rest from the output fields (here
+  // one pack serves as both: its variable 0 is the density, ghosts included).
+  Pack5 fields("fields", 4, 3, 1, s.total(1), s.total(0));
+  auto h = Kokkos::create_mirror_view(fields);
+  for (int j = 0; j < s.total(1); ++j)
+    for (int i = 0; i < s.total(0); ++i) {
+      // Patch 0: a density step 1 -> 1.5 between columns 3 and 4 of the interior; warm gas.
+      h(0, rho, 0, j, i) = i - s.ng[0] >= 4 ? 1.5 : 1.0;
+      h(0, p, 0, j, i) = 1e5;
+      h(0, T, 0, j, i) = 300;
+      // Patch 1: uniform density, a pressure step of 3e8 Pa along y, one cell at 900 K.
+      h(1, rho, 0, j, i) = 2.0;
+      h(1, p, 0, j, i) = j - s.ng[1] >= 5 ? 1.3e9 : 1e9;
+      h(1, T, 0, j, i) = i == 5 && j == 6 ? 900 : 300;
+      // Patch 2: uniform, with a pressure jump into its ghost cells only, which the pressure
+      // criterion must not read (the ghosts of an output pack hold nothing), and a density
+      // jump beyond its first ghost layer, which no face neighbour reaches.
+      h(2, rho, 0, j, i) = i < s.ng[0] - 1 ? 100.0 : 1.0;
+      h(2, p, 0, j, i) = i < s.ng[0] ? 1e12 : 1e5;
+      h(2, T, 0, j, i) = 300;
+      // Patch 3: uniform inside, its lower ghost column (the neighbour across its low x face)
+      // at 1.25 times its density: a jump on the patch face, 0.25 / 1.0 over 0.1.
+      h(3, rho, 0, j, i) = i == s.ng[0] - 1 ? 1.25 : 1.0;
+      h(3, p, 0, j, i) = 1e5;
+      h(3, T, 0, j, i) = 300;
+    }
+  Kokkos::deep_copy(fields, h);
+  RefinementCriteria c;
+  c.density_var = rho, c.density_jump = 0.1;
+  c.pressure_field = p, c.pressure_jump = 1e8;
+  c.temperature_field = T, c.temperature = 600;
+  auto scores = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), refinement_scores(s, fields, fields, c));
+  // Patch 0: jump 0.5 / min 1.0 = 0.5, over 0.1: 5 (above its T / 600 = 0.5).
+  EXPECT_NEAR(scores(0), 5.0, 1e-12);
+  // Patch 1: 3e8 / 1e8 = 3, above its hottest cell's 900 / 600 = 1.5.
+  EXPECT_NEAR(scores(1), 3.0, 1e-12);
+  // Patch 2: only T / 600 = 0.5 counts.
+  EXPECT_NEAR(scores(2), 0.5, 1e-12);
+  // Patch 3: the jump across its face, 2.5.
+  EXPECT_NEAR(scores(3), 2.5, 1e-12);
+  // With the pressure criterion off, patch 1 scores by its temperature alone.
+  c.pressure_field = -1;
+  scores = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), refinement_scores(s, fields, fields, c));
+  EXPECT_NEAR(scores(1), 1.5, 1e-12);
+}
+
+TEST(RefinementCriteria, AHotPatchRefinesWithEveryPatchThatTouchesIt) {
+  MeshSpec spec = testing_helpers::unit_box(2, 4, 8);
+  spec.max_level = 2;
+  Mesh mesh(spec, BoundaryConditions(), 0, 1);
+  const int hot = mesh.tree().find(at(0, 1, 1));
+  std::vector<double> scores(mesh.num_local(), 0.0);
+  scores[hot] = 2.0;  // one rank: local index = gid
+  RefinementSpec r;
+  const std::vector<int> flags = refinement_flags(mesh, scores, r);
+  for (int g = 0; g < mesh.tree().size(); ++g) {
+    const auto& loc = mesh.tree().leaf(g);
+    const bool touches = loc.lx[0] <= 2 && loc.lx[1] <= 2;  // roots (0..2, 0..2) touch (1, 1)
+    EXPECT_EQ(flags[g], touches ? 1 : 0) << loc.lx[0] << "," << loc.lx[1];  // level 0 never coarsens
+  }
+}
+
+TEST(RefinementCriteria, TheStaticBoxRefinesWhatItTouches) {
+  MeshSpec spec = testing_helpers::unit_box(2, 4, 8);
+  spec.max_level = 1;
+  Mesh mesh(spec, BoundaryConditions(), 0, 1);
+  RefinementSpec r;
+  r.has_box = true;
+  r.box_lo = {0.55, 0.8, 0};  // inside root (2, 3), touching no other root
+  r.box_hi = {0.7, 0.9, 0};
+  const std::vector<int> flags = refinement_flags(mesh, std::vector<double>(mesh.num_local(), 0.0), r);
+  for (int g = 0; g < mesh.tree().size(); ++g) {
+    const auto& loc = mesh.tree().leaf(g);
+    // The box's patch and its buffer: roots (1..3, 2..3).
+    const bool near = loc.lx[0] >= 1 && loc.lx[1] >= 2;
+    EXPECT_EQ(flags[g], near ? 1 : 0) << loc.lx[0] << "," << loc.lx[1];
+  }
+}
+
+TEST(RefinementCriteria, FinePatchesCoarsenOnlyBelowTheHysteresisBand) {
+  MeshSpec spec = testing_helpers::unit_box(2, 2, 8);
+  spec.max_level = 1;
+  ReplicatedForest tree = root_forest(spec, BoundaryConditions());
+  tree.adapt(std::vector<int>(tree.size(), 1));  // every root refined: 16 level-1 leaves
+  Mesh mesh(spec, BoundaryConditions(), 0, 1, VarLayout(), tree);
+  RefinementSpec r;
+  r.coarsen_fraction = 0.25;
+  std::vector<double> scores(mesh.num_local(), 0.1);  // below 0.25 of every threshold
+  scores[mesh.tree().find(at(1, 0, 0))] = 0.5;        // in the band [0.25, 1]: kept
+  const std::vector<int> flags = refinement_flags(mesh, scores, r);
+  for (int g = 0; g < mesh.tree().size(); ++g)
+    EXPECT_EQ(flags[g], g == mesh.tree().find(at(1, 0, 0)) ? 0 : -1) << g;
+}
