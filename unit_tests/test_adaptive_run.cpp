@@ -4,14 +4,20 @@
 //    its mass through every regrid, and its probe samples every point whatever the level;
 //  - a 2D periodic blast on 3 levels keeps mass and energy to round-off through the regrids,
 //    and a restart from a checkpoint taken at a regrid step ends bit for bit where the
-//    uninterrupted run does, on the same tree.
+//    uninterrupted run does, on the same tree;
+//  - a Sedov blast on 3 levels keeps its mirror and diagonal symmetry to round-off (tree
+//    included) and its energy.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 #include "exact_riemann.hpp"
+#include "gas_box.hpp"
 #include "run_helpers.hpp"
 #include "test_paths.hpp"
 #include "three_phase_deck.hpp"
@@ -122,8 +128,10 @@ TEST(AdaptiveRun, CellUpdatesCountRealCellsOnEveryLevel) {
             << "x fewer than the uniform mesh of the finest spacing" << std::endl;
   EXPECT_LT(summary.cell_updates, 0.75 * uniform_updates);
   EXPECT_GT(summary.cell_updates, 100.0 * double(summary.steps));  // at least the base level every step
-  EXPECT_NE(log.str().find("patches per level"), std::string::npos) << log.str();
-  EXPECT_NE(log.str().find("regrids"), std::string::npos) << log.str();
+  if (testing_helpers::world_rank() == 0) {  // the log is rank 0's
+    EXPECT_NE(log.str().find("patches per level"), std::string::npos) << log.str();
+    EXPECT_NE(log.str().find("regrid checks took"), std::string::npos) << log.str();
+  }
 }
 
 namespace {
@@ -216,4 +224,95 @@ TEST(AdaptiveRun, MaterialsDecksRefuseRefinementUntilTheGhostFluidMethodRunsOnIt
   } catch (const pbxshock::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("Mesh/max_level: 1 with Materials"), std::string::npos) << e.what();
   }
+}
+
+TEST(AdaptiveRun, ShippedRiemannDeckRefinesItsInitialState) {
+  // inputs/verification/riemann2d_adaptive.xml, 20 steps: the initial refinement puts the
+  // four quadrant boundaries on level 2 before the first step.
+  testing_helpers::DeckBuilder deck(testing_helpers::shipped_deck("inputs/verification/riemann2d_adaptive.xml"));
+  deck.set("Time/max_steps", 20)
+      .set("Output/plots", false)
+      .set("Output/directory", test_output_path("adaptive_shipped_riemann"))
+      .set("Output/progress_every", 10);
+  std::ostringstream log;
+  auto sim = testing_helpers::run_deck(deck, log);
+  if (testing_helpers::world_rank() == 0)  // the log is rank 0's
+    EXPECT_NE(log.str().find("(per level 16/80/448, regrid every 5 steps)"), std::string::npos) << log.str();
+  EXPECT_EQ(sim->clock().step, 20);
+}
+
+namespace {
+
+// The cells of a run (one rank), by their position on the grid of the finest spacing h: the
+// density of the cell whose lower corner is (i, j) * h and whose width is w * h.
+struct GridCell {
+  long i, j, w;
+  bool operator<(const GridCell& o) const { return std::tie(i, j, w) < std::tie(o.i, o.j, o.w); }
+};
+
+std::map<GridCell, double> cells_by_position(pbxshock::Simulation& sim, double h) {
+  auto f = sim.host_output_fields();
+  const auto& s = sim.mesh().shape();
+  std::map<GridCell, double> out;
+  for (int p = 0; p < sim.mesh().num_local(); ++p) {
+    const auto& g = sim.mesh().geometry(p);
+    const long w = std::lround(g.dx[0] / h);
+    for (int j = s.begin(1); j < s.end(1); ++j)
+      for (int i = s.begin(0); i < s.end(0); ++i) {
+        const long ci = std::lround((g.x0[0] + (i - s.ng[0]) * g.dx[0]) / h);
+        const long cj = std::lround((g.x0[1] + (j - s.ng[1]) * g.dx[1]) / h);
+        out[{ci, cj, w}] = f(p, 0, 0, j, i);
+      }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(AdaptiveRun, SedovBlastKeepsItsMirrorAndDiagonalSymmetryAndItsEnergy) {
+  // A cylindrical blast (E = 1 per unit length as pressure in r < 0.05, ambient rho = 1,
+  // p = 1e-5, gamma 1.4) in the middle of [0, 1]^2, on 3 levels (32^2 base cells in patches of
+  // 8, 128^2 at the finest), to t = 0.1: the shock is near r = 0.3, inside the box.
+  const double radius = 0.05, gamma = 1.4;
+  auto deck = testing_helpers::small_deck("adaptive_sedov")
+                  .set("Time/end_time", 0.1)
+                  .set("Mesh/patch_cells_x", 8)
+                  .set("Mesh/patch_cells_y", 8)
+                  .set("Mesh/max_level", 2)
+                  .set("Initial Condition/type", "blast")
+                  .set("Initial Condition/Blast/x_center", 0.5)
+                  .set("Initial Condition/Blast/y_center", 0.5)
+                  .set("Initial Condition/Blast/radius", radius)
+                  .set("Initial Condition/Blast/ambient_pressure", 1e-5)
+                  .set("Initial Condition/Blast/inner_pressure", (gamma - 1) / (3.14159265358979 * radius * radius));
+  std::ostringstream log;
+  auto sim = testing_helpers::run_deck(deck, log);
+  if (testing_helpers::world_size() > 1) GTEST_SKIP() << "compares cells across the whole mesh: one rank";
+  const double h = 1.0 / 128;
+  const auto cells = cells_by_position(*sim, h);
+  double largest = 0, mirror_x = 0, mirror_y = 0, diagonal = 0;
+  long missing = 0, fine = 0;
+  for (const auto& [c, rho] : cells) {
+    largest = std::max(largest, rho);
+    fine += c.w == 1;
+    const long n = 128;
+    const GridCell mx{n - c.i - c.w, c.j, c.w}, my{c.i, n - c.j - c.w, c.w}, d{c.j, c.i, c.w};
+    for (auto [other, worst] : {std::pair{mx, &mirror_x}, std::pair{my, &mirror_y}, std::pair{d, &diagonal}}) {
+      const auto it = cells.find(other);
+      if (it == cells.end()) { ++missing; continue; }  // the tree itself is not symmetric
+      *worst = std::max(*worst, std::fabs(it->second - rho));
+    }
+  }
+  std::cout << "Sedov on 3 levels at t = 0.1: " << cells.size() << " cells (" << fine << " on level 2), largest density "
+            << largest << "; asymmetry x " << mirror_x << ", y " << mirror_y << ", diagonal " << diagonal << std::endl;
+  EXPECT_EQ(missing, 0);
+  EXPECT_GT(fine, 0);
+  EXPECT_GT(largest, 2.0);  // the shell has formed (about 4 for gamma 1.4 when resolved)
+  // Round-off: mirrored faces add their fluxes in another order; 1e-12 of the peak density.
+  EXPECT_LT(mirror_x, 1e-12 * largest);
+  EXPECT_LT(mirror_y, 1e-12 * largest);
+  EXPECT_LT(diagonal, 1e-12 * largest);
+  // Energy: nothing has reached the outflow boundaries yet.
+  const auto rows = testing_helpers::csv_rows(test_output_path("adaptive_sedov/history.csv"));
+  EXPECT_NEAR(rows.back()[7], rows.front()[7], 1e-12 * rows.front()[7]);
 }

@@ -166,7 +166,6 @@ bool Simulation::regrid_mesh(bool carry_state) {
   model_ = make_model(*mesh_);
   if (carry_state) model_->adopt_regridded_state(state);
   if (probes_) probes_->relocate(*mesh_);
-  ++regrids_;
   return true;
 }
 
@@ -177,6 +176,14 @@ void Simulation::refine_initial_mesh() {
     if (!regrid_mesh(false)) break;
     model_->set_initial_state();
   }
+}
+
+std::string Simulation::regrid_share(const RunSummary& s) const {
+  std::ostringstream text;
+  text << regrid_checks_ << " regrid checks took " << std::fixed << std::setprecision(2) << s.regrid_seconds << " s ("
+       << std::setprecision(1) << (s.wall_seconds > 0 ? 100.0 * s.regrid_seconds / s.wall_seconds : 0.0) << " %), "
+       << regrids_ << " changed the mesh";
+  return text.str();
 }
 
 std::string Simulation::patches_per_level() const {
@@ -360,7 +367,12 @@ RunSummary Simulation::run_steps() {
     cell_updates_ += double(mesh_->global_cells());
     // Before this step's outputs: a checkpoint of this step then holds the regridded mesh, and
     // a restart from it goes on as this run does.
-    if (config_.mesh.max_level > 0 && clock_.step % config_.refinement.regrid_every == 0) regrid_mesh(true);
+    if (config_.mesh.max_level > 0 && clock_.step % config_.refinement.regrid_every == 0) {
+      const double regrid_start = wall_clock();
+      if (regrid_mesh(true)) ++regrids_;
+      ++regrid_checks_;
+      summary.regrid_seconds += wall_clock() - regrid_start;
+    }
     fields_current = false;
     if (clock_.time >= clock_.next_field_time && clock_.time < tc.end_time) { write_fields(); fields_current = true; }
     if (clock_.step % oc.history_every == 0) write_history_row(dt);
@@ -378,7 +390,8 @@ RunSummary Simulation::run_steps() {
   summary.cell_updates = cell_updates_;
   if (is_root())
     log_ << "pbxshock: " << summary.stop_reason << " at t = " << std::setprecision(6) << clock_.time << " s after " << clock_.step << " steps ("
-         << summary.steps << " in this run" << (regrids_ ? ", " + std::to_string(regrids_) + " regrids" : std::string())
+         << summary.steps << " in this run"
+         << (config_.mesh.max_level > 0 ? "; " + regrid_share(summary) : std::string())
          << ") in " << std::fixed << std::setprecision(2) << summary.wall_seconds << " s, "
          << std::scientific << summary.cell_updates_per_second << " cell-updates/s" << std::defaultfloat
          << "\npbxshock: outputs in " << oc.directory << "/ (fields_*.h5 + .xmf, history.csv, "

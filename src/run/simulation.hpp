@@ -21,6 +21,7 @@ struct RunSummary {
   double wall_seconds = 0;
   double cell_updates_per_second = 0;  // real cells updated per wall second, over every rank
   double cell_updates = 0;             // real cells updated by this invocation (a refined mesh's vary)
+  double regrid_seconds = 0;           // wall time in regrids (scores, flags, regrid, new solver)
   std::string stop_reason;
 };
 
@@ -63,6 +64,8 @@ class Simulation {
   std::vector<int> regrid_flags();
   void refine_initial_mesh();
   std::string patches_per_level() const;  // "12/40/96": leaves on levels 0, 1, 2
+  // "65 regrid checks took 0.52 s (3.1 %), 14 changed the mesh".
+  std::string regrid_share(const RunSummary& s) const;
   bool is_root() const { return mesh_->rank() == 0; }
   std::string path(const std::string& file) const { return config_.output.directory + "/" + file; }
 
@@ -73,7 +76,7 @@ class Simulation {
   RunClock clock_;
   std::unique_ptr<CsvSeries> history_;
   std::unique_ptr<LinePlotProbes> probes_;
-  long regrids_ = 0;
+  long regrid_checks_ = 0, regrids_ = 0;  // in this invocation: regrids tried, and those that changed the mesh
   double cell_updates_ = 0, progress_last_updates_ = 0;
   double progress_last_wall_ = 0, progress_last_time_ = 0;
 };
