@@ -167,4 +167,32 @@ inline double global_max(double v) {
   return m;
 }
 
+// A periodic 2D gas box, 48 x 32 cells in patches of 16, to t = 0.15: quadrants with an
+// off-centre high-pressure corner make shocks in x and y (conservation, restart, refinement).
+inline DeckBuilder periodic_blast_deck(const std::string& dir) {
+  return small_deck(dir)
+      .set("Time/end_time", 0.15)
+      .set("Mesh/cells_x", 48)
+      .set("Mesh/cells_y", 32)
+      .set("Mesh/patch_cells_x", 16)
+      .set("Mesh/patch_cells_y", 16)
+      .set("Boundary/x_low", "periodic")
+      .set("Boundary/x_high", "periodic")
+      .set("Boundary/y_low", "periodic")
+      .set("Boundary/y_high", "periodic")
+      .set("Initial Condition/type", "quadrants")
+      .set("Initial Condition/Quadrants/x_split", 0.37)
+      .set("Initial Condition/Quadrants/y_split", 0.61)
+      .set("Initial Condition/Quadrants/NE_density", 1.5)
+      .set("Initial Condition/Quadrants/NE_pressure", 1.5)
+      .set("Initial Condition/Quadrants/NE_velocity_x", 0.3)
+      .set("Initial Condition/Quadrants/NW_density", 0.5)
+      .set("Initial Condition/Quadrants/NW_pressure", 0.3)
+      .set("Initial Condition/Quadrants/NW_velocity_y", -0.2)
+      .set("Initial Condition/Quadrants/SW_density", 0.2)
+      .set("Initial Condition/Quadrants/SW_pressure", 0.1)
+      .set("Initial Condition/Quadrants/SE_density", 1.0)
+      .set("Initial Condition/Quadrants/SE_pressure", 2.0);
+}
+
 }  // namespace testing_helpers

@@ -137,30 +137,13 @@ TEST(AdaptiveRun, CellUpdatesCountRealCellsOnEveryLevel) {
 namespace {
 
 testing_helpers::DeckBuilder adaptive_blast_deck(const std::string& dir) {
-  return testing_helpers::small_deck(dir)
+  return testing_helpers::periodic_blast_deck(dir)
       .set("Time/end_time", 0.08)
-      .set("Mesh/cells_x", 48)
-      .set("Mesh/cells_y", 32)
       .set("Mesh/patch_cells_x", 8)
       .set("Mesh/patch_cells_y", 8)
       .set("Mesh/max_level", 2)
       .set("Refinement/regrid_every", 4)
-      .set("Refinement/density_jump", 0.15)
-      .set("Boundary/x_low", "periodic")
-      .set("Boundary/x_high", "periodic")
-      .set("Boundary/y_low", "periodic")
-      .set("Boundary/y_high", "periodic")
-      .set("Initial Condition/type", "quadrants")
-      .set("Initial Condition/Quadrants/x_split", 0.37)
-      .set("Initial Condition/Quadrants/y_split", 0.61)
-      .set("Initial Condition/Quadrants/NE_density", 1.5)
-      .set("Initial Condition/Quadrants/NE_pressure", 1.5)
-      .set("Initial Condition/Quadrants/NW_density", 0.5)
-      .set("Initial Condition/Quadrants/NW_pressure", 0.3)
-      .set("Initial Condition/Quadrants/SW_density", 0.2)
-      .set("Initial Condition/Quadrants/SW_pressure", 0.1)
-      .set("Initial Condition/Quadrants/SE_density", 1.0)
-      .set("Initial Condition/Quadrants/SE_pressure", 2.0);
+      .set("Refinement/density_jump", 0.15);
 }
 
 std::vector<pbxshock::LogicalLocation> leaves(pbxshock::Simulation& sim) {

@@ -15,40 +15,9 @@
 
 using testing_helpers::test_output_path;
 
-namespace {
-
-testing_helpers::DeckBuilder periodic_blast_deck(const std::string& dir) {
-  // Quadrants with an off-centre high-pressure corner make a flow with shocks in x and y.
-  return testing_helpers::small_deck(dir)
-      .set("Time/end_time", 0.15)
-      .set("Mesh/cells_x", 48)
-      .set("Mesh/cells_y", 32)
-      .set("Mesh/patch_cells_x", 16)
-      .set("Mesh/patch_cells_y", 16)
-      .set("Boundary/x_low", "periodic")
-      .set("Boundary/x_high", "periodic")
-      .set("Boundary/y_low", "periodic")
-      .set("Boundary/y_high", "periodic")
-      .set("Initial Condition/type", "quadrants")
-      .set("Initial Condition/Quadrants/x_split", 0.37)
-      .set("Initial Condition/Quadrants/y_split", 0.61)
-      .set("Initial Condition/Quadrants/NE_density", 1.5)
-      .set("Initial Condition/Quadrants/NE_pressure", 1.5)
-      .set("Initial Condition/Quadrants/NE_velocity_x", 0.3)
-      .set("Initial Condition/Quadrants/NW_density", 0.5)
-      .set("Initial Condition/Quadrants/NW_pressure", 0.3)
-      .set("Initial Condition/Quadrants/NW_velocity_y", -0.2)
-      .set("Initial Condition/Quadrants/SW_density", 0.2)
-      .set("Initial Condition/Quadrants/SW_pressure", 0.1)
-      .set("Initial Condition/Quadrants/SE_density", 1.0)
-      .set("Initial Condition/Quadrants/SE_pressure", 2.0);
-}
-
-}  // namespace
-
 TEST(Conservation, PeriodicRunConservesToRoundOff) {
   std::ostringstream log;
-  testing_helpers::run_deck(periodic_blast_deck("conservation"), log);
+  testing_helpers::run_deck(testing_helpers::periodic_blast_deck("conservation"), log);
   const auto rows = testing_helpers::csv_rows(test_output_path("conservation/history.csv"));
   ASSERT_GT(rows.size(), 20u);
   // Columns: step, time, dt, mass, mom_x, mom_y, mom_z, energy. Sums of ~1500 cells of O(1)
@@ -67,12 +36,12 @@ TEST(Conservation, PeriodicRunConservesToRoundOff) {
 
 TEST(Restart, BitForBitWithUninterruptedRun) {
   std::ostringstream log;
-  auto full = testing_helpers::run_deck(periodic_blast_deck("restart_full").set("Output/checkpoint_every", 20), log);
+  auto full = testing_helpers::run_deck(testing_helpers::periodic_blast_deck("restart_full").set("Output/checkpoint_every", 20), log);
   const auto reference = testing_helpers::conserved_interior(*full);
   const long steps = full->clock().step;
   ASSERT_GT(steps, 25);
   auto resumed = testing_helpers::run_deck(
-      periodic_blast_deck("restart_full").set("Output/restart_from", test_output_path("restart_full/checkpoint_000020.h5")),
+      testing_helpers::periodic_blast_deck("restart_full").set("Output/restart_from", test_output_path("restart_full/checkpoint_000020.h5")),
       log);
   EXPECT_EQ(resumed->clock().step, steps);
   EXPECT_EQ(resumed->clock().time, full->clock().time);
@@ -93,10 +62,10 @@ TEST(Restart, RefusesACheckpointWhosePatchesLieElsewhere) {
   // followed Morton order looks like to a 2D mesh.
   std::ostringstream log;
   testing_helpers::run_deck(
-      periodic_blast_deck("restart_layout").set("Output/checkpoint_every", 5), log);
+      testing_helpers::periodic_blast_deck("restart_layout").set("Output/checkpoint_every", 5), log);
   const std::string checkpoint = test_output_path("restart_layout/checkpoint_000005.h5");
   try {
-    testing_helpers::run_deck(periodic_blast_deck("restart_layout_other")
+    testing_helpers::run_deck(testing_helpers::periodic_blast_deck("restart_layout_other")
                                   .set("Mesh/cells_x", 32)
                                   .set("Mesh/cells_y", 48)
                                   .set("Output/restart_from", checkpoint),

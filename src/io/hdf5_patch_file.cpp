@@ -242,6 +242,21 @@ bool all_ok(bool ok) {
   throw CollectiveRunError(text);
 }
 
+// Opens a checkpoint for a restart (collective), or throws the deck error that names it.
+Handle open_checkpoint(FileOp& op, const std::string& path) {
+  Handle fapl = mpio_access(op);
+  const hid_t file_id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.id());
+  fapl.close(op, "setting up MPI-IO");
+  if (file_id < 0) throw InputError("Output/restart_from: cannot open \"" + path + "\" as an HDF5 checkpoint");
+  return Handle(file_id, H5Fclose, Handle::file, op);
+}
+
+Handle open_patches_group(FileOp& op, const Handle& file, const std::string& path) {
+  const hid_t patches_id = H5Gopen2(file.id(), "patches", H5P_DEFAULT);
+  if (patches_id < 0) throw RunError("restart: " + path + " has no /patches group");
+  return Handle(patches_id, H5Gclose, Handle::object, op);
+}
+
 }  // namespace
 
 void write_patch_file(const std::string& path, const Mesh& mesh, const std::vector<PackField>& fields,
@@ -327,14 +342,8 @@ void write_patch_file(const std::string& path, const Mesh& mesh, const std::vect
 std::vector<LogicalLocation> read_patch_locations(const std::string& path) {
   QuietHdf5 quiet;
   FileOp op(path, "read");
-  Handle fapl = mpio_access(op);
-  const hid_t file_id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.id());
-  fapl.close(op, "setting up MPI-IO");
-  if (file_id < 0) throw InputError("Output/restart_from: cannot open \"" + path + "\" as an HDF5 checkpoint");
-  Handle file(file_id, H5Fclose, Handle::file, op);
-  const hid_t patches_id = H5Gopen2(file.id(), "patches", H5P_DEFAULT);
-  if (patches_id < 0) throw RunError("restart: " + path + " has no /patches group");
-  Handle patches(patches_id, H5Gclose, Handle::object, op);
+  Handle file = open_checkpoint(op, path);
+  Handle patches = open_patches_group(op, file, path);
   hsize_t total = 0;
   {
     const hid_t id = H5Dopen2(patches.id(), "level", H5P_DEFAULT);
@@ -362,19 +371,13 @@ std::map<std::string, double> read_patch_file(const std::string& path, const Mes
   FileOp op(path, "read");
   const auto& s = mesh.shape();
   const Rows rows = local_rows(mesh);
-  Handle fapl = mpio_access(op);
-  const hid_t file_id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.id());
-  fapl.close(op, "setting up MPI-IO");
-  if (file_id < 0) throw InputError("Output/restart_from: cannot open \"" + path + "\" as an HDF5 checkpoint");
-  Handle file(file_id, H5Fclose, Handle::file, op);
+  Handle file = open_checkpoint(op, path);
 
   // The rows must hold the patches this mesh gives those gids: a checkpoint written before
   // gids followed Morton order (2026-12-21), or by another mesh of the same patch count, would
   // otherwise put every patch's data in the wrong place.
   {
-    const hid_t patches_id = H5Gopen2(file.id(), "patches", H5P_DEFAULT);
-    if (patches_id < 0) throw RunError("restart: " + path + " has no /patches group");
-    Handle patches(patches_id, H5Gclose, Handle::object, op);
+    Handle patches = open_patches_group(op, file, path);
     std::vector<double> stored(rows.count * 3), level(rows.count);
     read_rows(op, patches.id(), "logical_location", {rows.total, 3}, rows.first, rows.count, stored.data());
     read_rows(op, patches.id(), "level", {rows.total}, rows.first, rows.count, level.data());
