@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Opens a pbxshock XDMF sidecar with ParaView's XDMF (Xdmf2) reader and checks that every
-field arrives with the same range as in the HDF5 file (read independently with h5py).
+field arrives with the same range as in the HDF5 file (read independently with h5py), and
+that it holds every patch's cells (on a refined mesh: every level's).
 Exit 0 when they agree, 1 when not. Needs Debian's python3-paraview.
 
 usage: check_xdmf_paraview.py fields_NNNNNN.xmf
@@ -8,6 +9,7 @@ usage: check_xdmf_paraview.py fields_NNNNNN.xmf
 import os
 import sys
 
+import h5py
 import numpy as np
 from paraview.simple import XDMFReader, servermanager
 
@@ -18,12 +20,14 @@ xmf = sys.argv[1]
 reader = XDMFReader(FileNames=[xmf])
 reader.UpdatePipeline()
 data = servermanager.Fetch(reader)
-ranges, cells = {}, 0
+ranges, cells, extents = {}, 0, []
 it = data.NewIterator()
 it.InitTraversal()
 while not it.IsDoneWithTraversal():
     block = it.GetCurrentDataObject()
     cells += block.GetNumberOfCells()
+    b = block.GetBounds()
+    extents.append([b[1] - b[0], b[3] - b[2], b[5] - b[4]])
     cd = block.GetCellData()
     for a in range(cd.GetNumberOfArrays()):
         lo, hi = cd.GetArray(a).GetRange()
@@ -31,8 +35,24 @@ while not it.IsDoneWithTraversal():
         old = ranges.get(name, (np.inf, -np.inf))
         ranges[name] = (min(old[0], lo), max(old[1], hi))
     it.GoToNextItem()
-fields, _ = read_fields(os.path.splitext(xmf)[0] + ".h5")
-ok = cells == next(iter(fields.values())).size and set(ranges) == set(fields)
+h5 = os.path.splitext(xmf)[0] + ".h5"
+fields, _ = read_fields(h5)  # on a refined mesh resampled to its finest grid: same ranges
+with h5py.File(h5, "r") as f:
+    leaf_cells = next(iter(f["fields"].values())).size  # every patch's interior, every level
+    n = np.array(f.attrs["patch_cells"], dtype=float)
+    patch_sizes = f["patches/dx"][...] * n
+# Every patch at its level's size: the extents of the grids ParaView built against n * dx per
+# patch from the file. ParaView lays a 2D CoRectMesh in its y-z plane, so each patch's nonzero
+# extents are compared, sorted, as a list over the patches.
+dim = int(np.count_nonzero(n > 1))
+def patch_list(sizes):
+    return sorted(tuple(np.round(sorted(e for e in row if e > 0), 12)) for row in sizes)
+grid_sizes = patch_list(extents)
+file_sizes = patch_list(patch_sizes[:, :dim])
+sizes_ok = len(grid_sizes) == len(file_sizes) and all(
+    len(a) == len(b) and np.allclose(a, b, rtol=1e-9) for a, b in zip(grid_sizes, file_sizes))
+print(f"patch sizes {'match' if sizes_ok else 'DIFFER'} ({len(extents)} patches)")
+ok = cells == leaf_cells and set(ranges) == set(fields) and sizes_ok
 print(f"ParaView read {cells} cells, fields {sorted(ranges)}")
 for name, v in fields.items():
     got = ranges.get(name, (np.nan, np.nan))

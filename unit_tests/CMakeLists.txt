@@ -96,6 +96,10 @@ if(PBX_NO_PARAVIEW EQUAL 0)
   add_test(NAME cross.paraview_reads_xdmf COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_xdmf_paraview.py
            ${CMAKE_CURRENT_BINARY_DIR}/cross_reference/fields_000001.xmf)
   set_tests_properties(cross.paraview_reads_xdmf PROPERTIES FIXTURES_REQUIRED cross_reference TIMEOUT 300)
+  # A multi-level dump (3 levels, every patch with its own origin and spacing, and `level`).
+  add_test(NAME cross.paraview_reads_refined_xdmf COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_xdmf_paraview.py
+           ${CMAKE_CURRENT_BINARY_DIR}/cross_refined_reference/fields_000001.xmf)
+  set_tests_properties(cross.paraview_reads_refined_xdmf PROPERTIES FIXTURES_REQUIRED cross_refined_reference TIMEOUT 300)
 else()
   message(STATUS "pbxshock: python3-paraview not found; the ParaView XDMF test is not registered")
 endif()
