@@ -57,6 +57,19 @@ pbx_add_cross_checks("" decks/compare_2d.xml.in checkpoint_000060.h5)
 pbx_add_cross_checks(hmx_ decks/compare_hmx_2d.xml.in checkpoint_000040.h5)
 # The same gas on 3 levels, regridded every 4 steps (patches refine, coarsen and move between ranks).
 pbx_add_cross_checks(refined_ decks/compare_refined_2d.xml.in checkpoint_000060.h5)
+# The 1-rank run's checkpoint of step 20 (a regrid step) restarted on 2 ranks: its tree is read
+# from the file, partitioned over 2 ranks, and the run ends bit for bit at the 1-rank end.
+add_test(NAME cross.refined_restart_on_2_ranks COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock>
+         ${CMAKE_CURRENT_BINARY_DIR}/cross_refined_mpi2.xml
+         -s Output/restart_from=${CMAKE_CURRENT_BINARY_DIR}/cross_refined_reference/checkpoint_000020.h5
+         -s Output/directory=${CMAKE_CURRENT_BINARY_DIR}/cross_refined_restart2)
+set_tests_properties(cross.refined_restart_on_2_ranks PROPERTIES FIXTURES_REQUIRED cross_refined_reference
+                     FIXTURES_SETUP cross_refined_restart2 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false" PROCESSORS 2)
+add_test(NAME cross.refined_restart_on_2_ranks_equals_one_rank COMMAND pbx_compare_patch_files
+         ${CMAKE_CURRENT_BINARY_DIR}/cross_refined_reference/checkpoint_000060.h5
+         ${CMAKE_CURRENT_BINARY_DIR}/cross_refined_restart2/checkpoint_000060.h5 0)
+set_tests_properties(cross.refined_restart_on_2_ranks_equals_one_rank PROPERTIES
+                     FIXTURES_REQUIRED "cross_refined_reference;cross_refined_restart2")
 # HMX, Estane and void on one mesh: the ghost-fluid path (every pack and levelset compared).
 pbx_add_cross_checks(three_phase_ decks/compare_three_phase_2d.xml.in checkpoint_000040.h5)
 # The end-of-run plots of a three-phase run (Output/plots runs this script): two dumps times
