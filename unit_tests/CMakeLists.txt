@@ -57,6 +57,8 @@ pbx_add_cross_checks("" decks/compare_2d.xml.in checkpoint_000060.h5)
 pbx_add_cross_checks(hmx_ decks/compare_hmx_2d.xml.in checkpoint_000040.h5)
 # The same gas on 3 levels, regridded every 4 steps (patches refine, coarsen and move between ranks).
 pbx_add_cross_checks(refined_ decks/compare_refined_2d.xml.in checkpoint_000060.h5)
+# Reacting HMX on 2 levels: on 2 ranks the patches are partitioned by their measured cost.
+pbx_add_cross_checks(reacting_refined_ decks/compare_reacting_refined_2d.xml.in checkpoint_000008.h5)
 # The 1-rank run's checkpoint of step 20 (a regrid step) restarted on 2 ranks: its tree is read
 # from the file, partitioned over 2 ranks, and the run ends bit for bit at the 1-rank end.
 add_test(NAME cross.refined_restart_on_2_ranks COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock>

@@ -299,3 +299,52 @@ TEST(AdaptiveRun, SedovBlastKeepsItsMirrorAndDiagonalSymmetryAndItsEnergy) {
   const auto rows = testing_helpers::csv_rows(test_output_path("adaptive_sedov/history.csv"));
   EXPECT_NEAR(rows.back()[7], rows.front()[7], 1e-12 * rows.front()[7]);
 }
+
+TEST(AdaptiveRun, ReactingPatchesWeighMoreInThePartition) {
+  // HMX (the adiabatic explosion deck's material) at 1900 kg/m^3: the lower half at 3.5 GPa,
+  // hot enough to react, the upper half at 1 bar, cold (frozen chemistry). 4 x 4 root patches
+  // of 8^2 cells, refined by temperature (everything, with the buffer); a regrid every 2
+  // steps: the tree stays, and the first regrid that has measured the costs moves patches.
+  testing_helpers::DeckBuilder deck(testing_helpers::shipped_deck("inputs/verification/adiabatic_explosion.xml"));
+  deck.set("Time/max_steps", 8)
+      .set("Mesh/cells_x", 32)
+      .set("Mesh/cells_y", 32)
+      .set("Mesh/patch_cells_x", 8)
+      .set("Mesh/patch_cells_y", 8)
+      .set("Mesh/max_level", 1)
+      .set("Refinement/regrid_every", 2)
+      .set("Refinement/density_jump", 0.0)
+      .set("Refinement/temperature", 900.0)
+      .erase("Initial Condition/Uniform")
+      .set("Initial Condition/type", "shock_tube")
+      .set("Initial Condition/Shock Tube/direction", "y")
+      .set("Initial Condition/Shock Tube/position", 0.5e-3)
+      .set("Initial Condition/Shock Tube/low_density", 1900.0)
+      .set("Initial Condition/Shock Tube/low_pressure", 3.5e9)
+      .set("Initial Condition/Shock Tube/high_density", 1900.0)
+      .set("Initial Condition/Shock Tube/high_pressure", 1e5)
+      .set("Output/directory", test_output_path("adaptive_reacting"));
+  std::ostringstream log;
+  auto sim = testing_helpers::run_deck(deck, log);
+  const auto& costs = sim->last_patch_costs();
+  ASSERT_EQ(int(costs.size()), sim->mesh().tree().size()) << "no regrid changed the mesh";
+  double cheapest = costs.front(), dearest = costs.front(), total = 0;
+  for (double c : costs) cheapest = std::min(cheapest, c), dearest = std::max(dearest, c), total += c;
+  std::cout << "patch costs per step: " << cheapest << " to " << dearest << " cell-steps, " << costs.size()
+            << " patches" << std::endl;
+  EXPECT_EQ(cheapest, 64.0);           // a cold patch: its cells alone
+  EXPECT_GT(dearest, 1.5 * cheapest);  // a reacting one: its substeps on top
+  // Every rank's load within one patch's cost of its share (weighted_partition.hpp).
+  const auto& part = sim->mesh().partition();
+  const int nranks = int(part.size()) - 1;
+  for (int r = 0; r < nranks; ++r) {
+    double load = 0;
+    for (int g = part[r]; g < part[r + 1]; ++g) load += costs[g];
+    EXPECT_LE(std::fabs(load - total / nranks), dearest) << "rank " << r;
+  }
+  if (nranks > 1) {
+    // Not the block partition: the reacting half's patches are dearer.
+    const int n = sim->mesh().tree().size();
+    EXPECT_NE(part[1], n / 2) << "rank 1 starts at gid " << part[1] << " of " << n;
+  }
+}

@@ -1,13 +1,15 @@
 // The refinement criteria of a run (Refinement sublist): the per-patch scores of the
 // indicator kernel against values worked out by hand on small fields, and the flags decided
 // from them: a hot patch refines with the patches that touch it (the one-patch buffer), the
-// static box refines what it touches, and fine patches coarsen only below the hysteresis band.
+// static box refines what it touches, and fine patches coarsen only below the hysteresis band;
+// the costs new leaves inherit for the load balance.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "amr/refinement_indicator.hpp"
 #include "gas_box.hpp"
+#include "mesh/patch_costs.hpp"
 #include "mesh/refinement_flags.hpp"
 
 using namespace pbxshock;
@@ -121,4 +123,19 @@ TEST(RefinementCriteria, FinePatchesCoarsenOnlyBelowTheHysteresisBand) {
   const std::vector<int> flags = refinement_flags(mesh, scores, r);
   for (int g = 0; g < mesh.tree().size(); ++g)
     EXPECT_EQ(flags[g], g == mesh.tree().find(at(1, 0, 0)) ? 0 : -1) << g;
+}
+
+// The load balance's weights after a regrid (mesh/patch_costs.hpp), by hand.
+TEST(PatchCosts, NewLeavesInheritTheirSourcesCosts) {
+  // 64 cells, 100 substeps over 4 steps: 64 + 0.44 * 25 = 75.
+  EXPECT_DOUBLE_EQ(patch_cost(64, 100, 4), 64 + 0.44 * 25);
+  EXPECT_DOUBLE_EQ(patch_cost(64, 100, 0), 64);
+  const std::vector<double> old = {10, 20, 30, 40, 50, 60};
+  // New leaves: old 0 kept; old 1 refined into 4 children; old 2..5 coarsened into one.
+  std::vector<LeafSource> s = {{LeafOrigin::kept, 0}};
+  for (int c = 0; c < 4; ++c) s.push_back({LeafOrigin::refined, 1});
+  s.push_back({LeafOrigin::coarsened, 2});
+  const std::vector<double> got = adapted_costs(s, old, 2);
+  const std::vector<double> expected = {10, 20, 20, 20, 20, (30 + 40 + 50 + 60) / 4.0};
+  EXPECT_EQ(got, expected);
 }

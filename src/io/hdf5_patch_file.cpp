@@ -213,8 +213,8 @@ struct Rows {
 };
 
 Rows local_rows(const Mesh& mesh) {
-  const auto& gids = mesh.local_gids();
-  return Rows{hsize_t(gids.front()), hsize_t(gids.size()), hsize_t(mesh.tree().size())};
+  // A rank may own no patch (a weighted partition): its block is empty, where its range starts.
+  return Rows{hsize_t(mesh.partition()[mesh.rank()]), hsize_t(mesh.num_local()), hsize_t(mesh.tree().size())};
 }
 
 std::vector<hsize_t> field_dims(const Mesh& mesh, hsize_t rows) {

@@ -24,11 +24,13 @@ bool touches_box(const Mesh& mesh, int gid, const RefinementSpec& r) {
   return true;
 }
 
-std::vector<double> gather_scores(const Mesh& mesh, const std::vector<double>& local) {
+}  // namespace
+
+std::vector<double> gather_by_gid(const Mesh& mesh, const std::vector<double>& local) {
   const auto& part = mesh.partition();
   const int nranks = int(part.size()) - 1;
-  std::vector<double> all(mesh.tree().size(), 0.0);
   if (nranks == 1) return local;
+  std::vector<double> all(mesh.tree().size(), 0.0);
   std::vector<int> counts(nranks), offsets(nranks);
   for (int r = 0; r < nranks; ++r) counts[r] = part[r + 1] - part[r], offsets[r] = part[r];
   MPI_Allgatherv(local.data(), int(local.size()), MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
@@ -36,13 +38,11 @@ std::vector<double> gather_scores(const Mesh& mesh, const std::vector<double>& l
   return all;
 }
 
-}  // namespace
-
 std::vector<int> refinement_flags(const Mesh& mesh, const std::vector<double>& scores, const RefinementSpec& spec) {
   if (int(scores.size()) != mesh.num_local()) throw std::logic_error("refinement_flags: one score per local patch");
   const Forest& tree = mesh.tree();
   const int n = tree.size(), dim = tree.dim();
-  const std::vector<double> all = gather_scores(mesh, scores);
+  const std::vector<double> all = gather_by_gid(mesh, scores);
   std::vector<char> hot(n);
   for (int g = 0; g < n; ++g) hot[g] = all[g] > 1.0 || touches_box(mesh, g, spec);
   std::vector<int> flags(n, 0);

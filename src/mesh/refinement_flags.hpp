@@ -19,4 +19,7 @@ namespace pbxshock {
 // each rank's own.
 std::vector<int> refinement_flags(const Mesh& mesh, const std::vector<double>& scores, const RefinementSpec& spec);
 
+// Collective: one value per local patch of every rank, as one list by gid, on every rank.
+std::vector<double> gather_by_gid(const Mesh& mesh, const std::vector<double>& local);
+
 }  // namespace pbxshock

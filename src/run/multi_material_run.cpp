@@ -206,6 +206,9 @@ void MultiMaterialRun::restarted(const RunClock& clock) {
 std::vector<Pack5> MultiMaterialRun::regrid_state() {
   throw std::logic_error("MultiMaterialRun: regridding a Materials run is not built");
 }
+std::vector<double> MultiMaterialRun::patch_costs(long) const {
+  throw std::logic_error("MultiMaterialRun: regridding a Materials run is not built");
+}
 void MultiMaterialRun::fill_state_ghosts() {
   throw std::logic_error("MultiMaterialRun: regridding a Materials run is not built");
 }

@@ -35,6 +35,7 @@ class MultiMaterialRun : public RunModel {
   std::vector<Pack5> regrid_state() override;
   void adopt_regridded_state(const std::vector<Pack5>& state) override;
   void fill_state_ghosts() override;
+  std::vector<double> patch_costs(long steps) const override;
 
   GhostFluidSolver& solver() { return *solver_; }
 

@@ -71,6 +71,9 @@ class RunModel {
   virtual std::vector<Pack5> regrid_state() = 0;
   // Fills the ghost cells of every regrid_state() pack from the current interior.
   virtual void fill_state_ghosts() = 0;
+  // The measured cost per step of each local patch over the `steps` steps this model has
+  // taken (mesh/patch_costs.hpp), the weight of the partition after a regrid.
+  virtual std::vector<double> patch_costs(long steps) const = 0;
   virtual void adopt_regridded_state(const std::vector<Pack5>& state) = 0;
 };
 

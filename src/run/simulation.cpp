@@ -5,6 +5,7 @@
 #include <mpi.h>
 #include <Teuchos_XMLParameterListHelpers.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iomanip>
@@ -22,8 +23,10 @@
 #include "io/text_file.hpp"
 #include "io/xdmf.hpp"
 #include "amr/refinement_indicator.hpp"
+#include "mesh/patch_costs.hpp"
 #include "mesh/refinement_flags.hpp"
 #include "mesh/regrid.hpp"
+#include "mesh/weighted_partition.hpp"
 #include "run/memory_estimate.hpp"
 #include "run/multi_material_run.hpp"
 #include "run/preflight.hpp"
@@ -147,23 +150,32 @@ std::vector<int> Simulation::regrid_flags() {  // every patch's, by gid
 bool Simulation::regrid_mesh(bool carry_state) {
   const std::vector<int> all_flags = regrid_flags();
   // Flags the forest would withdraw (a family not all agreeing to coarsen) change nothing: try
-  // them on a copy of the tree first, the same on every rank, and keep the mesh, its solver
-  // and their views when no leaf would change.
+  // them on a copy of the tree first, the same on every rank.
   ReplicatedForest trial = mesh_->replicated_tree();
+  const std::vector<LeafSource> sources = trial.adapt(all_flags);
   bool changes = false;
-  for (const LeafSource& source : trial.adapt(all_flags)) changes = changes || source.origin != LeafOrigin::kept;
-  if (!changes) return false;
+  for (const LeafSource& source : sources) changes = changes || source.origin != LeafOrigin::kept;
+  // The new leaves weighed by their measured cost (chemistry makes reacting patches dearer);
+  // equal costs give the block partition, as a mesh built anew has (and a restart builds).
+  last_patch_costs_ = adapted_costs(sources, gather_by_gid(*mesh_, model_->patch_costs(steps_on_model_)), trial.dim());
+  bool equal = true;
+  for (double c : last_patch_costs_) equal = equal && c == last_patch_costs_.front();
+  const std::vector<int> partition = equal ? std::vector<int>() : partition_by_weight(last_patch_costs_, mpi_size());
+  // With the tree unchanged, the patches move only when the current partition has drifted
+  // from its share by more than the tolerance: a balanced mesh keeps its solver and views.
+  if (!changes && !load_drifted(partition.empty() ? mesh_->partition() : partition)) return false;
   std::vector<int> flags;
   for (int g : mesh_->local_gids()) flags.push_back(all_flags[g]);
   std::vector<Pack5> state = carry_state ? model_->regrid_state() : std::vector<Pack5>();
   std::vector<RegridPack> packs;
   for (auto& pack : state) packs.push_back({&pack, ProlongationSlope::minmod});
-  RegridResult result = regrid(*mesh_, flags, packs);
+  RegridResult result = regrid(*mesh_, flags, packs, partition);
   // The model holds the old mesh by reference: it goes first. The new one is built on the new
   // mesh, as a restart from a checkpoint of this step builds it.
   model_.reset();
   mesh_ = std::move(result.mesh);
   model_ = make_model(*mesh_);
+  steps_on_model_ = 0;
   if (carry_state) model_->adopt_regridded_state(state);
   if (probes_) probes_->relocate(*mesh_);
   return true;
@@ -178,11 +190,25 @@ void Simulation::refine_initial_mesh() {
   }
 }
 
+bool Simulation::load_drifted(const std::vector<int>& balanced) const {
+  if (balanced == mesh_->partition()) return false;
+  const auto& now = mesh_->partition();
+  double total = 0, worst = 0;
+  for (double c : last_patch_costs_) total += c;
+  for (size_t r = 0; r + 1 < now.size(); ++r) {
+    double load = 0;
+    for (int g = now[r]; g < now[r + 1]; ++g) load += last_patch_costs_[g];
+    worst = std::max(worst, load);
+  }
+  const double share = total / double(now.size() - 1);
+  return worst > (1.0 + load_drift_tolerance) * share;
+}
+
 std::string Simulation::regrid_share(const RunSummary& s) const {
   std::ostringstream text;
   text << regrid_checks_ << " regrid checks took " << std::fixed << std::setprecision(2) << s.regrid_seconds << " s ("
        << std::setprecision(1) << (s.wall_seconds > 0 ? 100.0 * s.regrid_seconds / s.wall_seconds : 0.0) << " %), "
-       << regrids_ << " changed the mesh";
+       << regrids_ << " rebuilt the mesh (a new tree or a new partition)";
   return text.str();
 }
 
@@ -364,6 +390,7 @@ RunSummary Simulation::run_steps() {
                                number_text(clock_.time) + " s; that state is in " + path(numbered("fields", index, ".xmf")));
     }
     ++clock_.step;
+    ++steps_on_model_;
     cell_updates_ += double(mesh_->global_cells());
     // Before this step's outputs: a checkpoint of this step then holds the regridded mesh, and
     // a restart from it goes on as this run does.

@@ -45,6 +45,8 @@ class Simulation {
   // The names of those fields, in order; field_index("pressure") finds one (-1 if absent).
   const std::vector<OutputField>& output_field_list() const { return model_->field_list(); }
   int field_index(const std::string& name) const;
+  // The new leaves' costs (by gid) the last regrid partitioned by (empty before any regrid).
+  const std::vector<double>& last_patch_costs() const { return last_patch_costs_; }
 
  private:
   RunSummary run_steps();
@@ -59,12 +61,18 @@ class Simulation {
   std::unique_ptr<RunModel> make_model(Mesh& mesh) const;
   // Adaptive refinement (Mesh/max_level > 0): one regrid by the Refinement criteria, the
   // model rebuilt on the new mesh, with its state carried over (or not: the initial state is
-  // set again). Collective; false when no patch changed (the mesh is then kept).
+  // set again). The new mesh is partitioned by the patches' measured costs; with the tree
+  // unchanged, the patches move only when the load has drifted. Collective; false when the
+  // mesh is kept as it is.
   bool regrid_mesh(bool carry_state);
   std::vector<int> regrid_flags();
+  // Whether the current partition's dearest rank carries more than (1 + tolerance) times its
+  // share of last_patch_costs_, so that moving to `balanced` is worth a new solver.
+  static constexpr double load_drift_tolerance = 0.1;
+  bool load_drifted(const std::vector<int>& balanced) const;
   void refine_initial_mesh();
   std::string patches_per_level() const;  // "12/40/96": leaves on levels 0, 1, 2
-  // "65 regrid checks took 0.52 s (3.1 %), 14 changed the mesh".
+  // "65 regrid checks took 0.52 s (3.1 %), 14 rebuilt the mesh (...)".
   std::string regrid_share(const RunSummary& s) const;
   bool is_root() const { return mesh_->rank() == 0; }
   std::string path(const std::string& file) const { return config_.output.directory + "/" + file; }
@@ -76,8 +84,10 @@ class Simulation {
   RunClock clock_;
   std::unique_ptr<CsvSeries> history_;
   std::unique_ptr<LinePlotProbes> probes_;
-  long regrid_checks_ = 0, regrids_ = 0;  // in this invocation: regrids tried, and those that changed the mesh
+  long regrid_checks_ = 0, regrids_ = 0;  // in this invocation: regrids tried, and those that rebuilt the mesh
   double cell_updates_ = 0, progress_last_updates_ = 0;
+  long steps_on_model_ = 0;  // steps the current model has taken (since the last regrid)
+  std::vector<double> last_patch_costs_;
   double progress_last_wall_ = 0, progress_last_time_ = 0;
 };
 

@@ -9,6 +9,7 @@
 #include "reduce/reaction_totals.hpp"
 #include "reduce/totals.hpp"
 #include "mesh/patch_corners.hpp"
+#include "mesh/patch_costs.hpp"
 
 namespace pbxshock {
 
@@ -63,6 +64,14 @@ std::vector<double> SingleMaterialRun::history_values() {
 void SingleMaterialRun::adopt_regridded_state(const std::vector<Pack5>& state) {
   if (state.size() != 1) throw std::logic_error("SingleMaterialRun::adopt_regridded_state: one pack, the conserved state");
   Kokkos::deep_copy(solver_.conserved(), state[0]);  // same shape: both span this mesh's local patches
+}
+
+std::vector<double> SingleMaterialRun::patch_costs(long steps) const {
+  const std::vector<long> substeps = solver_.patch_chemistry_substeps();  // empty without chemistry
+  std::vector<double> costs;
+  for (int p = 0; p < mesh_.num_local(); ++p)
+    costs.push_back(patch_cost(mesh_.shape().interior_cells(), substeps.empty() ? 0 : substeps[p], steps));
+  return costs;
 }
 
 std::vector<PackField> SingleMaterialRun::checkpoint_fields() { return conserved_checkpoint_fields(solver_.conserved()); }

@@ -26,6 +26,7 @@ class SingleMaterialRun : public RunModel {
   std::vector<Pack5> regrid_state() override { return {solver_.conserved()}; }
   void adopt_regridded_state(const std::vector<Pack5>& state) override;
   void fill_state_ghosts() override { solver_.fill_ghosts(solver_.conserved(), true); }
+  std::vector<double> patch_costs(long steps) const override;
 
   HydroSolver& solver() { return solver_; }
 
