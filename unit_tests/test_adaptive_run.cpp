@@ -44,7 +44,7 @@ testing_helpers::DeckBuilder sod_deck(const std::string& dir, int cells, int pat
                .set("Probes/tube/start_x", 0.0005)
                .set("Probes/tube/end_x", 0.9995)
                .set("Probes/tube/points", 200)
-               .set("Probes/tube/every", 10);
+               .set("Probes/tube/every", 1);
   if (max_level > 0) d.set("Mesh/max_level", max_level);
   return d;
 }
@@ -63,6 +63,21 @@ double sod_l1(pbxshock::Simulation& sim) {
     }
   }
   return testing_helpers::global_sum(l1);
+}
+
+// The density of the leaf cell that holds x (1D), over all ranks.
+double density_at(pbxshock::Simulation& sim, double x) {
+  auto h = sim.host_output_fields();
+  const auto& s = sim.mesh().shape();
+  double value = -1;
+  for (int p = 0; p < sim.mesh().num_local(); ++p) {
+    const auto& g = sim.mesh().geometry(p);
+    const long c = long(std::floor((x - g.x0[0]) / g.dx[0]));
+    if (c >= 0 && c < s.n[0]) value = h(p, 0, 0, 0, int(c) + s.ng[0]);
+  }
+  double all = -1;
+  MPI_Allreduce(&value, &all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return all;
 }
 
 // The level of the leaf that holds x (1D).
@@ -104,14 +119,17 @@ TEST(AdaptiveRun, SodFollowsItsWavesOnTheFinestLevel) {
   ASSERT_GT(rows.size(), 10u);
   EXPECT_NEAR(rows.back()[3], rows.front()[3], 1e-13 * rows.front()[3]);
 
-  // The probe's points on every level: each holds the density of the cell there (within the
-  // tube's range; a point no leaf claimed would read 0).
+  // The probe's points on every level, at the last step: each holds the density of the leaf
+  // cell that contains it (a point no leaf claimed would read 0; one found in a stale cell,
+  // another value).
   const auto probe = testing_helpers::csv_rows(test_output_path("adaptive_sod/probe_tube.csv"));
   ASSERT_GE(probe.size(), 200u);
-  for (size_t r = probe.size() - 200; r < probe.size(); ++r) {
-    EXPECT_GE(probe[r][6], 0.12) << "x = " << probe[r][3];
-    EXPECT_LE(probe[r][6], 1.0 + 1e-9) << "x = " << probe[r][3];
-  }
+  ASSERT_EQ(long(probe.back()[0]), adaptive_steps);
+  const double at_probe = density_at(*adaptive, probe.back()[3]);
+  long wrong = 0;
+  for (size_t r = probe.size() - 200; r < probe.size(); ++r) wrong += probe[r][6] != density_at(*adaptive, probe[r][3]);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GT(at_probe, 0.1);
 }
 
 TEST(AdaptiveRun, CellUpdatesCountRealCellsOnEveryLevel) {
@@ -198,6 +216,23 @@ TEST(AdaptiveRun, RestartRefusesACheckpointOfAnotherTree) {
   } catch (const pbxshock::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("do not form a tree of this deck's mesh"), std::string::npos) << e.what();
   }
+}
+
+TEST(AdaptiveRun, ConductingMaterialsRefuseRefinement) {
+  // The heat flux is added after the flux correction, from same-level ghost differences (the
+  // viscous stress too: the same check refuses it).
+  testing_helpers::DeckBuilder deck(testing_helpers::shipped_deck("inputs/verification/adiabatic_explosion.xml"));
+  deck.set("Mesh/cells_x", 32).set("Mesh/cells_y", 32).set("Mesh/patch_cells_x", 8).set("Mesh/patch_cells_y", 8);
+  deck.set("Mesh/max_level", 1);
+  try {
+    pbxshock::read_run_config(deck.list());
+    FAIL() << "accepted";
+  } catch (const pbxshock::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("Mesh/max_level: 1 with a material that conducts heat"), std::string::npos)
+        << e.what();
+  }
+  deck.set("Material/conduction", false);
+  EXPECT_NO_THROW(pbxshock::read_run_config(deck.list()));
 }
 
 TEST(AdaptiveRun, MaterialsDecksRefuseRefinementUntilTheGhostFluidMethodRunsOnIt) {
@@ -312,6 +347,7 @@ TEST(AdaptiveRun, ReactingPatchesWeighMoreInThePartition) {
       .set("Mesh/patch_cells_x", 8)
       .set("Mesh/patch_cells_y", 8)
       .set("Mesh/max_level", 1)
+      .set("Material/conduction", false)  // not flux-corrected on refined meshes: refused
       .set("Refinement/regrid_every", 2)
       .set("Refinement/density_jump", 0.0)
       .set("Refinement/temperature", 900.0)
@@ -326,8 +362,14 @@ TEST(AdaptiveRun, ReactingPatchesWeighMoreInThePartition) {
       .set("Output/directory", test_output_path("adaptive_reacting"));
   std::ostringstream log;
   auto sim = testing_helpers::run_deck(deck, log);
-  const auto& costs = sim->last_patch_costs();
-  ASSERT_EQ(int(costs.size()), sim->mesh().tree().size()) << "no regrid changed the mesh";
+  // One rank: the loop never moves a patch, so the model's costs are over all 8 steps. Two:
+  // the patches must have moved, and the partition in use was built from last_patch_costs().
+  const int nranks = testing_helpers::world_size();
+  if (nranks == 1) EXPECT_EQ(sim->regrids(), 0);
+  else EXPECT_GT(sim->regrids(), 0);
+  const std::vector<double> local = sim->model().patch_costs(sim->clock().step);
+  const std::vector<double>& costs = nranks == 1 ? local : sim->last_patch_costs();
+  ASSERT_EQ(int(costs.size()), sim->mesh().tree().size());
   double cheapest = costs.front(), dearest = costs.front(), total = 0;
   for (double c : costs) cheapest = std::min(cheapest, c), dearest = std::max(dearest, c), total += c;
   std::cout << "patch costs per step: " << cheapest << " to " << dearest << " cell-steps, " << costs.size()
@@ -336,7 +378,6 @@ TEST(AdaptiveRun, ReactingPatchesWeighMoreInThePartition) {
   EXPECT_GT(dearest, 1.5 * cheapest);  // a reacting one: its substeps on top
   // Every rank's load within one patch's cost of its share (weighted_partition.hpp).
   const auto& part = sim->mesh().partition();
-  const int nranks = int(part.size()) - 1;
   for (int r = 0; r < nranks; ++r) {
     double load = 0;
     for (int g = part[r]; g < part[r + 1]; ++g) load += costs[g];

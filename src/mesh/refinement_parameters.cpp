@@ -16,8 +16,8 @@ ListSpec refinement_parameters() {
             "regrids; at CFL 0.5 that is about 6 steps.", 1, 1000000)
       .real("density_jump", 0.1, "", "Relative density jump |rho_a - rho_b| / min(rho_a, rho_b) between neighbouring "
             "cells above which a patch is refined (shocks, contacts; 0: off).", 0)
-      .real("pressure_jump", 0, "Pa", "Pressure difference between neighbouring cells above which a patch is refined "
-            "(0: off).", 0)
+      .real("pressure_jump", 0, "Pa", "Pressure difference between neighbouring cells of a patch above which it is "
+            "refined (0: off). Unlike the density, the pressure is compared inside patches only.", 0)
       .real("temperature", 0, "K", "Temperature above which a patch is refined (hotspots, reaction fronts; 0: off).", 0)
       .real("coarsen_fraction", 0.25, "", "A patch may be coarsened when every criterion is below this fraction of "
             "its threshold (hysteresis between refining and coarsening).", 0, 1, true, true);

@@ -83,6 +83,13 @@ RunConfig read_run_config(const Teuchos::ParameterList& user, Teuchos::Parameter
       throw InputError("Geometry: shapes given, but only Materials fill shapes (this deck has one Material filling the domain)");
     c.material = read_material(p.sublist("Material"), c.mesh.dim, c.time.end_time, &c.material_summary);
     c.initial = read_initial_condition(p.sublist("Initial Condition"), c.material, c.mesh.dim);
+    // The flux correction at coarse-fine faces covers the flux kernel's fluxes only; the heat
+    // flux and the viscous stress are added after it, with differences of same-level ghosts.
+    if (c.mesh.max_level > 0 && (c.material.conduction || has_viscous_stress(c.material)))
+      throw InputError("Mesh/max_level: " + std::to_string(c.mesh.max_level) + " with a material that " +
+                       (c.material.conduction ? "conducts heat" : "has a viscous stress (Maxwell branches or melt)") +
+                       "; those fluxes are not corrected at coarse-fine faces yet, so the run would not conserve "
+                       "energy and momentum: use a uniform mesh (max_level 0)");
     set_piston_inflow_states(c.boundaries, c.material, c.initial, c.mesh);
   }
   c.output = read_output(p.sublist("Output"), p.sublist("Probes"), c.mesh);

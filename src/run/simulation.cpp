@@ -157,13 +157,17 @@ bool Simulation::regrid_mesh(bool carry_state) {
   for (const LeafSource& source : sources) changes = changes || source.origin != LeafOrigin::kept;
   // The new leaves weighed by their measured cost (chemistry makes reacting patches dearer);
   // equal costs give the block partition, as a mesh built anew has (and a restart builds).
-  last_patch_costs_ = adapted_costs(sources, gather_by_gid(*mesh_, model_->patch_costs(steps_on_model_)), trial.dim());
+  const std::vector<double> costs =
+      adapted_costs(sources, gather_by_gid(*mesh_, model_->patch_costs(steps_on_model_)), trial.dim());
   bool equal = true;
-  for (double c : last_patch_costs_) equal = equal && c == last_patch_costs_.front();
-  const std::vector<int> partition = equal ? std::vector<int>() : partition_by_weight(last_patch_costs_, mpi_size());
+  for (double c : costs) equal = equal && c == costs.front();
+  const std::vector<int> partition = equal ? std::vector<int>() : partition_by_weight(costs, mpi_size());
   // With the tree unchanged, the patches move only when the current partition has drifted
   // from its share by more than the tolerance: a balanced mesh keeps its solver and views.
-  if (!changes && !load_drifted(partition.empty() ? mesh_->partition() : partition)) return false;
+  const std::vector<int> balanced =
+      partition.empty() ? partition_by_weight(std::vector<double>(costs.size(), 1.0), mpi_size()) : partition;
+  if (!changes && !load_drifted(balanced, costs)) return false;
+  last_patch_costs_ = costs;
   std::vector<int> flags;
   for (int g : mesh_->local_gids()) flags.push_back(all_flags[g]);
   std::vector<Pack5> state = carry_state ? model_->regrid_state() : std::vector<Pack5>();
@@ -190,14 +194,14 @@ void Simulation::refine_initial_mesh() {
   }
 }
 
-bool Simulation::load_drifted(const std::vector<int>& balanced) const {
+bool Simulation::load_drifted(const std::vector<int>& balanced, const std::vector<double>& costs) const {
   if (balanced == mesh_->partition()) return false;
   const auto& now = mesh_->partition();
   double total = 0, worst = 0;
-  for (double c : last_patch_costs_) total += c;
+  for (double c : costs) total += c;
   for (size_t r = 0; r + 1 < now.size(); ++r) {
     double load = 0;
-    for (int g = now[r]; g < now[r + 1]; ++g) load += last_patch_costs_[g];
+    for (int g = now[r]; g < now[r + 1]; ++g) load += costs[g];
     worst = std::max(worst, load);
   }
   const double share = total / double(now.size() - 1);

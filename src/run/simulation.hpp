@@ -45,8 +45,10 @@ class Simulation {
   // The names of those fields, in order; field_index("pressure") finds one (-1 if absent).
   const std::vector<OutputField>& output_field_list() const { return model_->field_list(); }
   int field_index(const std::string& name) const;
-  // The new leaves' costs (by gid) the last regrid partitioned by (empty before any regrid).
+  // The costs (by gid) the last rebuild of the mesh partitioned by (empty before any), and the
+  // number of rebuilds in this invocation's time loop (a new tree or a new partition).
   const std::vector<double>& last_patch_costs() const { return last_patch_costs_; }
+  long regrids() const { return regrids_; }
 
  private:
   RunSummary run_steps();
@@ -67,9 +69,9 @@ class Simulation {
   bool regrid_mesh(bool carry_state);
   std::vector<int> regrid_flags();
   // Whether the current partition's dearest rank carries more than (1 + tolerance) times its
-  // share of last_patch_costs_, so that moving to `balanced` is worth a new solver.
+  // share of `costs` (by gid), so that moving to `balanced` is worth a new solver.
   static constexpr double load_drift_tolerance = 0.1;
-  bool load_drifted(const std::vector<int>& balanced) const;
+  bool load_drifted(const std::vector<int>& balanced, const std::vector<double>& costs) const;
   void refine_initial_mesh();
   std::string patches_per_level() const;  // "12/40/96": leaves on levels 0, 1, 2
   // "65 regrid checks took 0.52 s (3.1 %), 14 rebuilt the mesh (...)".
