@@ -51,19 +51,21 @@ PatchPayloads migrate_patches(const PatchPayloads& held, const std::vector<int>&
     std::copy(from, from + per, out.values.begin() + std::size_t(to_lid) * per);
   };
   // Local IDs are positions in the gid lists above (a Map built from a list keeps its order).
-  for (std::size_t lid = 0; lid < plan.getNumSameIDs(); ++lid) copy_patch(&held.values[lid * per], int(lid));
+  // Pointers by data() + offset: with no values per patch (a regrid that carries no pack) the
+  // vectors are empty, and indexing one would bind a reference to null.
+  for (std::size_t lid = 0; lid < plan.getNumSameIDs(); ++lid) copy_patch(held.values.data() + lid * per, int(lid));
   const auto from = plan.getPermuteFromLIDs(), to = plan.getPermuteToLIDs();
-  for (Teuchos::Ordinal i = 0; i < from.size(); ++i) copy_patch(&held.values[std::size_t(from[i]) * per], to[i]);
+  for (Teuchos::Ordinal i = 0; i < from.size(); ++i) copy_patch(held.values.data() + std::size_t(from[i]) * per, to[i]);
 
   const auto exports_lid = plan.getExportLIDs();
   std::vector<double> exports(std::size_t(exports_lid.size()) * per);
   for (Teuchos::Ordinal i = 0; i < exports_lid.size(); ++i)
-    std::copy_n(&held.values[std::size_t(exports_lid[i]) * per], per, exports.begin() + std::size_t(i) * per);
+    std::copy_n(held.values.data() + std::size_t(exports_lid[i]) * per, per, exports.begin() + std::size_t(i) * per);
   const auto remote_lid = plan.getRemoteLIDs();
   std::vector<double> imports(std::size_t(remote_lid.size()) * per);
   plan.getDistributor().doPostsAndWaits(Teuchos::ArrayView<const double>(exports), std::size_t(per),
                                         Teuchos::ArrayView<double>(imports));
-  for (Teuchos::Ordinal i = 0; i < remote_lid.size(); ++i) copy_patch(&imports[std::size_t(i) * per], remote_lid[i]);
+  for (Teuchos::Ordinal i = 0; i < remote_lid.size(); ++i) copy_patch(imports.data() + std::size_t(i) * per, remote_lid[i]);
   return out;
 }
 
