@@ -155,17 +155,14 @@ bool Simulation::regrid_mesh(bool carry_state) {
   const std::vector<LeafSource> sources = trial.adapt(all_flags);
   bool changes = false;
   for (const LeafSource& source : sources) changes = changes || source.origin != LeafOrigin::kept;
-  // The new leaves weighed by their measured cost (chemistry makes reacting patches dearer);
-  // equal costs give the block partition, as a mesh built anew has (and a restart builds).
+  // The new leaves weighed by their measured cost (chemistry makes reacting patches dearer).
+  // Equal costs give the block partition, the one a mesh built anew has (and a restart builds):
+  // the Mesh constructor partitions by equal weights too.
   const std::vector<double> costs =
       adapted_costs(sources, gather_by_gid(*mesh_, model_->patch_costs(steps_on_model_)), trial.dim());
-  bool equal = true;
-  for (double c : costs) equal = equal && c == costs.front();
-  const std::vector<int> partition = equal ? std::vector<int>() : partition_by_weight(costs, mpi_size());
+  const std::vector<int> balanced = partition_by_weight(costs, mpi_size());
   // With the tree unchanged, the patches move only when the current partition has drifted
   // from its share by more than the tolerance: a balanced mesh keeps its solver and views.
-  const std::vector<int> balanced =
-      partition.empty() ? partition_by_weight(std::vector<double>(costs.size(), 1.0), mpi_size()) : partition;
   if (!changes && !load_drifted(balanced, costs)) return false;
   last_patch_costs_ = costs;
   std::vector<int> flags;
@@ -173,7 +170,7 @@ bool Simulation::regrid_mesh(bool carry_state) {
   std::vector<Pack5> state = carry_state ? model_->regrid_state() : std::vector<Pack5>();
   std::vector<RegridPack> packs;
   for (auto& pack : state) packs.push_back({&pack, ProlongationSlope::minmod});
-  RegridResult result = regrid(*mesh_, flags, packs, partition);
+  RegridResult result = regrid(*mesh_, flags, packs, balanced);
   // The model holds the old mesh by reference: it goes first. The new one is built on the new
   // mesh, as a restart from a checkpoint of this step builds it.
   model_.reset();
