@@ -74,6 +74,22 @@ set_tests_properties(cross.refined_restart_on_2_ranks_equals_one_rank PROPERTIES
                      FIXTURES_REQUIRED "cross_refined_reference;cross_refined_restart2")
 # HMX, Estane and void on one mesh: the ghost-fluid path (every pack and levelset compared).
 pbx_add_cross_checks(three_phase_ decks/compare_three_phase_2d.xml.in checkpoint_000040.h5)
+# The same three phases on 2 levels, regridded every 4 steps (the ghost-fluid method on a
+# refined mesh: every material's pack, the levelsets and the bond state regridded and moved),
+# and its checkpoint of step 20 restarted on 2 ranks.
+pbx_add_cross_checks(three_phase_refined_ decks/compare_three_phase_refined_2d.xml.in checkpoint_000040.h5)
+add_test(NAME cross.three_phase_refined_restart_on_2_ranks COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock>
+         ${CMAKE_CURRENT_BINARY_DIR}/cross_three_phase_refined_mpi2.xml
+         -s Output/restart_from=${CMAKE_CURRENT_BINARY_DIR}/cross_three_phase_refined_reference/checkpoint_000020.h5
+         -s Output/directory=${CMAKE_CURRENT_BINARY_DIR}/cross_three_phase_refined_restart2)
+set_tests_properties(cross.three_phase_refined_restart_on_2_ranks PROPERTIES
+                     FIXTURES_REQUIRED cross_three_phase_refined_reference FIXTURES_SETUP cross_three_phase_refined_restart2
+                     ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false" PROCESSORS 2)
+add_test(NAME cross.three_phase_refined_restart_on_2_ranks_equals_one_rank COMMAND pbx_compare_patch_files
+         ${CMAKE_CURRENT_BINARY_DIR}/cross_three_phase_refined_reference/checkpoint_000040.h5
+         ${CMAKE_CURRENT_BINARY_DIR}/cross_three_phase_refined_restart2/checkpoint_000040.h5 0)
+set_tests_properties(cross.three_phase_refined_restart_on_2_ranks_equals_one_rank PROPERTIES
+                     FIXTURES_REQUIRED "cross_three_phase_refined_reference;cross_three_phase_refined_restart2")
 # The end-of-run plots of a three-phase run (Output/plots runs this script): two dumps times
 # three maps (interfaces drawn) and the history plot, each a PNG that exists and is not empty.
 add_test(NAME plots.three_phase_run COMMAND bash -c
@@ -89,7 +105,7 @@ add_test(NAME mpi2.too_few_patches_exits_2 COMMAND bash -c
   "out=$(${PBX_MPIEXEC} ${PBX_MPI_FLAGS_TEXT} $<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_SOURCE_DIR}/decks/one_patch.xml 2>&1); code=$?; echo \"$out\"; [ $code -eq 2 ] && [ $(echo \"$out\" | grep -c 'Mesh: 1 patches for 2 ranks') -eq 1 ]")
 set_tests_properties(mpi2.too_few_patches_exits_2 PROPERTIES TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1" PROCESSORS 2)
 # The physics tests again on 2 ranks: patches split across ranks, halos over MPI.
-set(_mpi2_physics_filter PatchMigration.*:AdaptiveRun.*:CoarseFineGhosts.*:FluxCorrection.*:RefinedSod.*:Regrid.*:Redistribution.*:Conservation.*:Restart.*:GhostFluid.RankAndPatch*:MultiMaterialRun.*:IsentropicVortex.*:ShockTube.*:Boundaries.*:EulerFlux.Uniform*:Outputs.*:Materials/Hugoniot.*Up1500:ElasticPlastic.PistonMatchesExactPack:Tarver.*Solver:Conduction.*)
+set(_mpi2_physics_filter PatchMigration.*:AdaptiveRun.*:CoarseFineGhosts.*:FluxCorrection.*:RefinedSod.*:Regrid.*:Redistribution.*:Conservation.*:Restart.*:GhostFluid.RankAndPatch*:MultiMaterialRun.*:IsentropicVortex.*:ShockTube.*:Boundaries.*:EulerFlux.Uniform*:Outputs.*:Materials/Hugoniot.*Up1500:ElasticPlastic.PistonMatchesExactPack:Tarver.*Solver:Conduction.*:RefinedGhostFluid.*)
 if(PBX_SANITIZE)
   # Under ASan this test took 725 s on a slow 2-core VM (2026-12-21), against ~30 s with
   # OpenMP, and CI came within 7 minutes of its 90. Its four heaviest cases (520 of those

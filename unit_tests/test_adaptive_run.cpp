@@ -4,7 +4,8 @@
 //    its mass through every regrid, and its probe samples every point whatever the level;
 //  - a 2D periodic blast on 3 levels keeps mass and energy to round-off through the regrids,
 //    and a restart from a checkpoint taken at a regrid step ends bit for bit where the
-//    uninterrupted run does, on the same tree;
+//    uninterrupted run does, on the same tree; with heat conduction or a viscous stress it
+//    keeps mass, momentum and energy too (their boundary faces join the flux correction);
 //  - a Sedov blast on 3 levels keeps its mirror and diagonal symmetry to round-off (tree
 //    included) and its energy.
 #include <gtest/gtest.h>
@@ -20,7 +21,6 @@
 #include "gas_box.hpp"
 #include "run_helpers.hpp"
 #include "test_paths.hpp"
-#include "three_phase_deck.hpp"
 
 using testing_helpers::test_output_path;
 
@@ -218,30 +218,50 @@ TEST(AdaptiveRun, RestartRefusesACheckpointOfAnotherTree) {
   }
 }
 
-TEST(AdaptiveRun, ConductingMaterialsRefuseRefinement) {
-  // The heat flux is added after the flux correction, from same-level ghost differences (the
-  // viscous stress too: the same check refuses it).
-  testing_helpers::DeckBuilder deck(testing_helpers::shipped_deck("inputs/verification/adiabatic_explosion.xml"));
-  deck.set("Mesh/cells_x", 32).set("Mesh/cells_y", 32).set("Mesh/patch_cells_x", 8).set("Mesh/patch_cells_y", 8);
-  deck.set("Mesh/max_level", 1);
-  try {
-    pbxshock::read_run_config(deck.list());
-    FAIL() << "accepted";
-  } catch (const pbxshock::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("Mesh/max_level: 1 with a material that conducts heat"), std::string::npos)
-        << e.what();
-  }
-  deck.set("Material/conduction", false);
-  EXPECT_NO_THROW(pbxshock::read_run_config(deck.list()));
+namespace {
+
+// The blast of PeriodicBlastConserves... with heat conduction, or with a viscous stress (two
+// Maxwell branches of tau 1e-3 and 2e-3 lumped into eta = 1.5e-3): both are added after the
+// flux divergence as differences of face fluxes, and their boundary faces join the flux
+// correction, so mass, momentum and energy stay those of the initial state through every
+// regrid. Without the correction of those faces the energy (conduction) and the momentum and
+// energy (viscosity) drift at the coarse-fine faces.
+void expect_conserved_through_regrids(const testing_helpers::DeckBuilder& deck, const std::string& dir) {
+  std::ostringstream log;
+  auto sim = testing_helpers::run_deck(deck, log);
+  int finest = 0;
+  for (const auto& l : leaves(*sim)) finest = std::max(finest, l.level);
+  EXPECT_EQ(finest, 2);
+  EXPECT_GT(sim->regrids(), 2);
+  const auto rows = testing_helpers::csv_rows(test_output_path(dir + "/history.csv"));
+  ASSERT_GT(rows.size(), 10u);
+  // mass, momentum_x (about 0.1: NE moves at 0.3, NW at -0.2 along y), momentum_y, energy
+  for (int c : {3, 4, 5, 7})
+    for (const auto& r : rows)
+      EXPECT_NEAR(r[c], rows.front()[c], 1e-12 * std::max(1.0, std::fabs(rows.front()[c])))
+          << "column " << c << " step " << r[0];
 }
 
-TEST(AdaptiveRun, MaterialsDecksRefuseRefinementUntilTheGhostFluidMethodRunsOnIt) {
-  try {
-    pbxshock::read_run_config(testing_helpers::three_phase_deck("adaptive_materials").set("Mesh/max_level", 1).list());
-    FAIL() << "accepted";
-  } catch (const pbxshock::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("Mesh/max_level: 1 with Materials"), std::string::npos) << e.what();
-  }
+}  // namespace
+
+TEST(AdaptiveRun, ConductingGasConservesThroughRegrids) {
+  // k = 0.5 with cv 718: a diffusivity of about 7e-4, a few cells of the finest level over the run.
+  expect_conserved_through_regrids(adaptive_blast_deck("adaptive_conducting").set("Material/conductivity", 0.5)
+                                       .set("Output/history_every", 1),
+                                   "adaptive_conducting");
+}
+
+TEST(AdaptiveRun, ViscousGasConservesThroughRegrids) {
+  expect_conserved_through_regrids(adaptive_blast_deck("adaptive_viscous")
+                                       .set("Material/strength", "maxwell")
+                                       .set("Material/Maxwell/branches", 2)
+                                       .set("Material/Maxwell/glassy_modulus", 1.0)
+                                       .set("Material/Maxwell/rubbery_modulus", 0.0)
+                                       .set("Material/Maxwell/tau_min", 1e-3)
+                                       .set("Material/Maxwell/tau_max", 2e-3)
+                                       .set("Material/Maxwell/lump_viscous_below", 1.0)
+                                       .set("Output/history_every", 1),
+                                   "adaptive_viscous");
 }
 
 TEST(AdaptiveRun, ShippedRiemannDeckRefinesItsInitialState) {

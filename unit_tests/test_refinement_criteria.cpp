@@ -77,6 +77,44 @@ TEST(RefinementCriteria, ScoresAreTheLargestExcessOverEachThreshold) {
   EXPECT_NEAR(scores(1), 1.5, 1e-12);
 }
 
+TEST(RefinementCriteria, LevelsetNarrowBandsScoreForTheFinestLevel) {
+  // Two levelsets clamped at +-band (6 units) beyond their narrow bands: a patch scores 2
+  // where some |phi| < band in its interior, and nothing from clamped cells or from ghosts.
+  PatchShape s;
+  s.dim = 2;
+  s.n[0] = s.n[1] = 8;
+  s.ng[0] = s.ng[1] = 3;
+  const Real band = 6;
+  Pack5 phi("levelsets", 4, 2, 1, s.total(1), s.total(0));
+  Pack5 fields("fields", 4, 1, 1, s.total(1), s.total(0));
+  auto h = Kokkos::create_mirror_view(phi);
+  for (int j = 0; j < s.total(1); ++j)
+    for (int i = 0; i < s.total(0); ++i) {
+      // Patch 0: both clamped (far from every interface).
+      h(0, 0, 0, j, i) = -band, h(0, 1, 0, j, i) = band;
+      // Patch 1: the second levelset is inside its band at one interior cell (5.9).
+      h(1, 0, 0, j, i) = -band, h(1, 1, 0, j, i) = i == 7 && j == 4 ? 5.9 : band;
+      // Patch 2: a zero contour in its ghost cells only.
+      h(2, 0, 0, j, i) = i < s.ng[0] ? 0.0 : -band, h(2, 1, 0, j, i) = band;
+      // Patch 3: the first levelset crosses zero inside.
+      h(3, 0, 0, j, i) = Real(i - 7), h(3, 1, 0, j, i) = band;
+    }
+  Kokkos::deep_copy(phi, h);
+  RefinementCriteria c;
+  c.levelsets = phi;
+  c.interface_band = band;
+  auto scores = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), refinement_scores(s, fields, fields, c));
+  EXPECT_EQ(scores(0), 0.0);
+  EXPECT_EQ(scores(1), 2.0);
+  EXPECT_EQ(scores(2), 0.0);
+  EXPECT_EQ(scores(3), 2.0);
+  // Off without a band.
+  c.interface_band = 0;
+  scores = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), refinement_scores(s, fields, fields, c));
+  EXPECT_EQ(scores(1), 0.0);
+  EXPECT_EQ(scores(3), 0.0);
+}
+
 TEST(RefinementCriteria, AHotPatchRefinesWithEveryPatchThatTouchesIt) {
   MeshSpec spec = testing_helpers::unit_box(2, 4, 8);
   spec.max_level = 2;

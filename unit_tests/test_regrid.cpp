@@ -163,3 +163,52 @@ TEST(Regrid, RefiningEverythingAndCoarseningBackIsTheIdentity) {
   // few ulps.
   EXPECT_LT(worst, 1e-14 * 10);
 }
+
+TEST(Regrid, BitFlagsAreCopiedToChildrenAndOredIntoParents) {
+  // The ghost-fluid bond state: a bit per material pair, stored as reals. Refining copies a
+  // cell's bits to its children; coarsening ORs them (a mean would give fractions).
+  std::unique_ptr<Mesh> mesh = root_mesh(world_rank(), world_size());
+  const PatchShape& s = mesh->shape();
+  Pack5 bits("bond_state", mesh->num_local(), 1, s.total(2), s.total(1), s.total(0));
+  // Every root cell (i, j) of patch gid holds (i + j + gid) % 8: three pairs' bits in all patterns.
+  auto h = Kokkos::create_mirror_view(bits);
+  for (int lp = 0; lp < mesh->num_local(); ++lp)
+    for (int j = s.begin(1); j < s.end(1); ++j)
+      for (int i = s.begin(0); i < s.end(0); ++i) h(lp, 0, 0, j, i) = Real((i + j + mesh->local_gids()[lp]) % 8);
+  Kokkos::deep_copy(bits, h);
+  RegridResult up = regrid(*mesh, std::vector<int>(mesh->num_local(), 1), {RegridPack{&bits, ProlongationSlope::bit_flags}});
+  auto fine = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bits);
+  long wrong = 0;
+  for (int lp = 0; lp < up.mesh->num_local(); ++lp) {
+    const LogicalLocation& loc = up.mesh->tree().leaf(up.mesh->local_gids()[lp]);
+    const int parent_gid = int(mesh->tree().find([&] {
+      LogicalLocation p;
+      p.level = 0;
+      p.lx = {loc.lx[0] / 2, loc.lx[1] / 2, 0};
+      return p;
+    }()));
+    for (int j = 0; j < s.n[1]; ++j)
+      for (int i = 0; i < s.n[0]; ++i) {
+        // The parent cell's interior indices (the patch is n cells wide, ghosts offset ng).
+        const int pi = int((loc.lx[0] * s.n[0] + i) / 2 - (loc.lx[0] / 2) * s.n[0]) + s.ng[0];
+        const int pj = int((loc.lx[1] * s.n[1] + j) / 2 - (loc.lx[1] / 2) * s.n[1]) + s.ng[1];
+        wrong += fine(lp, 0, 0, j + s.ng[1], i + s.ng[0]) != Real((pi + pj + parent_gid) % 8);
+      }
+  }
+  EXPECT_EQ(wrong, 0);
+  // Coarsen back after clearing every bit but one child's in each family of cells: the
+  // parent holds that child's bits (OR of 0s and them), and 0 where every child is 0.
+  for (int lp = 0; lp < up.mesh->num_local(); ++lp)
+    for (int j = s.begin(1); j < s.end(1); ++j)
+      for (int i = s.begin(0); i < s.end(0); ++i)
+        if ((i - s.ng[0]) % 2 != 1 || (j - s.ng[1]) % 2 != 0) fine(lp, 0, 0, j, i) = 0;
+  Kokkos::deep_copy(bits, fine);
+  RegridResult down = regrid(*up.mesh, std::vector<int>(up.mesh->num_local(), -1), {RegridPack{&bits, ProlongationSlope::bit_flags}});
+  auto back = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bits);
+  wrong = 0;
+  for (int lp = 0; lp < down.mesh->num_local(); ++lp)
+    for (int j = s.begin(1); j < s.end(1); ++j)
+      for (int i = s.begin(0); i < s.end(0); ++i)
+        wrong += back(lp, 0, 0, j, i) != Real((i + j + down.mesh->local_gids()[lp]) % 8);
+  EXPECT_EQ(wrong, 0);
+}

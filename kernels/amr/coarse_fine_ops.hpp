@@ -25,7 +25,10 @@
 
 namespace pbxshock {
 
-enum class ProlongationSlope { limited, central };
+// bit_flags: a pack of bits stored as reals (the ghost-fluid bond state): a child copies its
+// parent, and a regrid's restriction ORs the children's bits (mesh/regrid.cpp), which a mean
+// would turn into fractions.
+enum class ProlongationSlope { limited, central, bit_flags };
 
 // The value of child (cx, cy, cz) (each 0 or 1; 0 on axes beyond dim) of the coarse cell
 // at(0, 0, 0), from that cell, its face neighbours at(+-1, 0, 0), ... and, for the cross
@@ -36,6 +39,7 @@ template <int DIM, class CoarseAt>
 KOKKOS_INLINE_FUNCTION Real prolonged_value_in(const CoarseAt& at, int cx, int cy, int cz, ProlongationSlope slope) {
   constexpr int dim = DIM;
   const Real centre = at(0, 0, 0);
+  if (slope == ProlongationSlope::bit_flags) return centre;
   Real below[3] = {0, 0, 0}, above[3] = {0, 0, 0}, cross[3] = {0, 0, 0};
   Real lo = centre, hi = centre;  // the range of the cell and its face neighbours
   for (int d = 0; d < dim; ++d) {

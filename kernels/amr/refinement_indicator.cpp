@@ -12,9 +12,14 @@ RealView1 refinement_scores(const PatchShape& s, const Pack5& state, const Pack5
   const int end[3] = {s.end(0), s.end(1), s.end(2)};
   const int end0 = end[0], end1 = end[1], end2 = end[2];
   const RefinementCriteria crit = c;
+  const Pack5 phi = c.levelsets;
+  const int nphi = c.interface_band > 0 && phi.data() ? int(phi.extent(1)) : 0;
+  const Real band = c.interface_band;
   par_for("refinement_scores", interior_box(np, s), KOKKOS_LAMBDA(int p, int k, int j, int i) {
     Real score = 0;
     if (crit.temperature_field >= 0) score = fields(p, crit.temperature_field, k, j, i) / crit.temperature;
+    for (int m = 0; m < nphi; ++m)
+      if (math::fabs(phi(p, m, k, j, i)) < band) score = math::fmax(score, Real(2));
     for (int d = 0; d < dim; ++d) {
       const int i1 = i + (d == 0), j1 = j + (d == 1), k1 = k + (d == 2);
       if (crit.density_var >= 0) {

@@ -13,12 +13,17 @@ namespace pbxshock {
 // ghost cells filled (variable density_var), so that a jump across a patch face counts: an
 // initial discontinuity on a patch face would otherwise be seen by neither patch. Pressure and
 // temperature come from the output fields (their index in the pack; -1: criterion off), inside
-// each patch. A criterion whose threshold is 0 is off.
+// each patch, and the levelsets inside each patch too. A criterion whose threshold is 0 is off.
 struct RefinementCriteria {
   int density_var = -1, pressure_field = -1, temperature_field = -1;
   Real density_jump = 0;   // relative: |rho_a - rho_b| / min(rho_a, rho_b)
   Real pressure_jump = 0;  // Pa: |p_a - p_b|
   Real temperature = 0;    // K: T itself
+  // The levelsets (patch, component, k, j, i) whose narrow bands must lie on the finest level:
+  // a cell where some |phi| < interface_band scores 2 (empty or 0: off). The ghost-fluid
+  // method needs every interface there (solver/ghost_fluid_solver.hpp).
+  Pack5 levelsets;
+  Real interface_band = 0;
 };
 
 // Per patch: the largest of indicator / threshold over the criteria that are on (0 when none

@@ -61,9 +61,11 @@ KOKKOS_INLINE_FUNCTION Real cell_eta(const MaterialModel& m, const Pack4& eta, i
 // (0: the run's), so the common case (one branch, plane strain) has no run-time loop counts.
 template <int NB, int NS, int DIM>
 void launch_stress_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const Pack4& temperature,
-                        const Pack4& viscosity, const RealView2& dx, const Pack5& du, const PatchSet& patches) {
+                        const Pack4& viscosity, const RealView2& dx, const Pack5& du, const PatchSet& patches,
+                        const DiffusiveFaceStore& faces) {
   const VarLayout v = m.vars;
   const bool viscous = has_viscous_stress(m);
+  const bool store = faces.on();
   const int dim = DIM > 0 ? DIM : shape.dim;
   const int n_branches = NB > 0 ? NB : v.n_branches, n_stress = NS > 0 ? NS : v.n_stress;
   par_for("stress_rate", restrict_to(interior_box(int(u.extent(0)), shape), patches), KOKKOS_LAMBDA(int p, int k, int j, int i) {
@@ -119,6 +121,17 @@ void launch_stress_rate(const MaterialModel& m, const PatchShape& shape, const P
         work += sp[a] * up[a] - sm[a] * um[a];
       }
       du(p, cons::energy, k, j, i) += work * inv;
+      if (store) {  // F = -(traction), -(its work) on the two faces
+        Real work_m = 0, work_p = 0;
+        for (int a = 0; a < 3; ++a) {
+          faces.add(p, b, 0, cons::momentum(a), k, j, i, -sm[a]);
+          faces.add(p, b, 1, cons::momentum(a), k, j, i, -sp[a]);
+          work_m += sm[a] * um[a];
+          work_p += sp[a] * up[a];
+        }
+        faces.add(p, b, 0, cons::energy, k, j, i, -work_m);
+        faces.add(p, b, 1, cons::energy, k, j, i, -work_p);
+      }
     }
   });
 }
@@ -137,16 +150,17 @@ void compute_cell_viscosity(const MaterialModel& m, const PatchShape& shape, con
 }
 
 void add_stress_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const Pack4& temperature,
-                     const Pack4& viscosity, const RealView2& dx, const Pack5& du, const PatchSet& patches) {
+                     const Pack4& viscosity, const RealView2& dx, const Pack5& du, const PatchSet& patches,
+                     const DiffusiveFaceStore& faces) {
   if (m.vars.n_branches == 0 && !has_viscous_stress(m)) return;
   if (has_variable_viscosity(m) && !viscosity.data())
     throw std::invalid_argument("add_stress_rate: this model's viscosity varies; give compute_cell_viscosity's field");
   if (m.vars.n_branches == 1 && m.vars.n_stress == 4 && shape.dim == 2)
-    return launch_stress_rate<1, 4, 2>(m, shape, u, temperature, viscosity, dx, du, patches);
+    return launch_stress_rate<1, 4, 2>(m, shape, u, temperature, viscosity, dx, du, patches, faces);
   // Estane's Maxwell branches in 2D: fixed component count and dimension, run-time branches.
   if (m.vars.n_stress == 4 && shape.dim == 2)
-    return launch_stress_rate<0, 4, 2>(m, shape, u, temperature, viscosity, dx, du, patches);
-  launch_stress_rate<0, 0, 0>(m, shape, u, temperature, viscosity, dx, du, patches);
+    return launch_stress_rate<0, 4, 2>(m, shape, u, temperature, viscosity, dx, du, patches, faces);
+  launch_stress_rate<0, 0, 0>(m, shape, u, temperature, viscosity, dx, du, patches, faces);
 }
 
 }  // namespace pbxshock

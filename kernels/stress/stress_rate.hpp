@@ -5,6 +5,7 @@
 // with D = sym(L), W = skew(L), L = grad u by central differences. Melted cells (T > Tm(p))
 // get no elastic source and the liquid viscosity.
 #pragma once
+#include "amr/diffusive_face_store.hpp"
 #include "core/patch_set.hpp"
 #include "material/material.hpp"
 
@@ -22,8 +23,11 @@ void compute_cell_viscosity(const MaterialModel& m, const PatchShape& shape, con
 
 // temperature is (patch, k, j, i), valid over the interior and one ghost layer; it is only
 // read when the model melts. viscosity is compute_cell_viscosity's field when
-// has_variable_viscosity(m), else empty. Only the patches of `patches` are visited.
+// has_variable_viscosity(m), else empty. Only the patches of `patches` are visited. faces,
+// when on: the viscous tractions and their work on each visited patch's boundary faces are
+// added to the store (amr/diffusive_face_store.hpp), for the flux correction of a refined mesh.
 void add_stress_rate(const MaterialModel& m, const PatchShape& shape, const Pack5& u, const Pack4& temperature,
-                     const Pack4& viscosity, const RealView2& dx, const Pack5& du, const PatchSet& patches = PatchSet());
+                     const Pack4& viscosity, const RealView2& dx, const Pack5& du, const PatchSet& patches = PatchSet(),
+                     const DiffusiveFaceStore& faces = DiffusiveFaceStore());
 
 }  // namespace pbxshock

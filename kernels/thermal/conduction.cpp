@@ -21,9 +21,10 @@ void compute_temperature(const MaterialModel& m, const PatchShape& shape, const 
 }
 
 void add_conduction(const MaterialModel& m, const PatchShape& shape, const Pack4& T, const Pack4& conductivity,
-                    const RealView2& dx, const Pack5& du, const PatchSet& patches) {
+                    const RealView2& dx, const Pack5& du, const PatchSet& patches, const DiffusiveFaceStore& faces) {
   if (!m.conduction) return;
   const int dim = shape.dim;
+  const bool store = faces.on();
   par_for("conduction", restrict_to(interior_box(int(du.extent(0)), shape), patches), KOKKOS_LAMBDA(int p, int k, int j, int i) {
     const Real Tc = T(p, k, j, i);
     const Real kc = conductivity(p, k, j, i);
@@ -35,6 +36,10 @@ void add_conduction(const MaterialModel& m, const PatchShape& shape, const Pack4
       const Real fp = kp + kc > 0 ? 2 * kp * kc / (kp + kc) : 0.0, fm = km + kc > 0 ? 2 * km * kc / (km + kc) : 0.0;
       const Real h = dx(p, d);
       rate += (fp * (Tp - Tc) - fm * (Tc - Tm)) / (h * h);
+      if (store) {  // F = -k dT/dx on the two faces
+        faces.add(p, d, 0, cons::energy, k, j, i, -fm * (Tc - Tm) / h);
+        faces.add(p, d, 1, cons::energy, k, j, i, -fp * (Tp - Tc) / h);
+      }
     }
     du(p, cons::energy, k, j, i) += rate;
   });

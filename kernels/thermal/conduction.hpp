@@ -2,6 +2,7 @@
 // with face conductivities the harmonic mean of the two cells' k(T, Y) (so a face to a
 // non-conducting cell carries no heat).
 #pragma once
+#include "amr/diffusive_face_store.hpp"
 #include "core/patch_set.hpp"
 #include "material/material.hpp"
 
@@ -16,8 +17,11 @@ void compute_temperature(const MaterialModel& m, const PatchShape& shape, const 
 // d(rho E)/dt += div(k grad T) from compute_temperature's T and conductivity. Each cell's k
 // is evaluated once per stage there, where each of its faces evaluated it here (4 table
 // look-ups per species and cell, 5 cells per cell).
+// faces, when on: each visited patch's heat fluxes on its boundary faces are added to the
+// store (amr/diffusive_face_store.hpp), for the flux correction of a refined mesh.
 void add_conduction(const MaterialModel& m, const PatchShape& shape, const Pack4& T, const Pack4& conductivity,
-                    const RealView2& dx, const Pack5& du, const PatchSet& patches = PatchSet());
+                    const RealView2& dx, const Pack5& du, const PatchSet& patches = PatchSet(),
+                    const DiffusiveFaceStore& faces = DiffusiveFaceStore());
 
 // Temperature of one cell of a pack: the one formula every kernel uses.
 KOKKOS_INLINE_FUNCTION Real pack_cell_temperature(const MaterialModel& m, const Pack5& u, int p, int k, int j, int i) {

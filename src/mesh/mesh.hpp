@@ -88,6 +88,10 @@ class Mesh {
   int num_local() const { return int(local_gids_.size()); }
   const std::vector<int>& local_gids() const { return local_gids_; }
   long global_cells() const;
+  // The smallest cell size the tree allows (its max_level), over the directions in use: the
+  // spacing of a uniform mesh; on a refined one, that of the finest level, where the
+  // interfaces lie (solver/ghost_fluid_solver.hpp).
+  double finest_spacing() const;
   // Host-side geometry of local patch lp.
   const PatchGeometry& geometry(int lp) const { return geometry_[lp]; }
   RealView2 dx() const { return dx_; }              // (local patch, dir) on the device

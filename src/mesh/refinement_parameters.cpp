@@ -11,7 +11,10 @@ ListSpec refinement_parameters() {
   s.doc = "Adaptive refinement, used when Mesh/max_level > 0: every regrid_every steps each patch whose cells exceed "
           "a threshold (or that lies in the static box) is refined one level, up to max_level, together with the "
           "patches around it; a family of patches whose cells are all below coarsen_fraction of every threshold is "
-          "coarsened one level. The initial state is refined the same way before the first step.";
+          "coarsened one level. The initial state is refined the same way before the first step. With Materials, "
+          "every patch where a levelset is inside its narrow band (Levelsets/band_cells) is always refined to "
+          "max_level, with the patches around it: the ghost-fluid method couples the materials on the finest "
+          "level only, and a run stops if an interface comes within the ghost band of a coarser patch.";
   s.integer("regrid_every", 5, "Steps between regrids. A front must not cross a patch's ghost layers between two "
             "regrids; at CFL 0.5 that is about 6 steps.", 1, 1000000)
       .real("density_jump", 0.1, "", "Relative density jump |rho_a - rho_b| / min(rho_a, rho_b) between neighbouring "
@@ -31,7 +34,7 @@ ListSpec refinement_parameters() {
   return s;
 }
 
-RefinementSpec read_refinement(const Teuchos::ParameterList& p, const MeshSpec& mesh) {
+RefinementSpec read_refinement(const Teuchos::ParameterList& p, const MeshSpec& mesh, bool interfaces_refine) {
   RefinementSpec r;
   r.regrid_every = p.get<int>("regrid_every");
   r.density_jump = p.get<double>("density_jump");
@@ -55,7 +58,8 @@ RefinementSpec read_refinement(const Teuchos::ParameterList& p, const MeshSpec& 
     if (r.box_hi[d] <= mesh.lo[d] || r.box_lo[d] >= mesh.hi[d])
       throw InputError(std::string("Refinement/box_") + axes[d] + "_min: the static box [" + number_text(r.box_lo[d]) +
                        ", " + number_text(r.box_hi[d]) + "] m lies outside the domain along " + axes[d]);
-  if (mesh.max_level > 0 && r.density_jump == 0 && r.pressure_jump == 0 && r.temperature == 0 && !r.has_box)
+  if (mesh.max_level > 0 && !interfaces_refine && r.density_jump == 0 && r.pressure_jump == 0 && r.temperature == 0 &&
+      !r.has_box)
     throw InputError("Refinement/density_jump: Mesh/max_level is " + std::to_string(mesh.max_level) +
                      " but every criterion is off and there is no static box, so nothing would ever refine");
   return r;

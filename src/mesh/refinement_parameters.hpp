@@ -23,7 +23,8 @@ struct RefinementSpec {
 
 ListSpec refinement_parameters();
 // Validates the criteria against the mesh (at least one criterion or the box when the mesh
-// may refine; the box inside the domain).
-RefinementSpec read_refinement(const Teuchos::ParameterList& p, const MeshSpec& mesh);
+// may refine, unless interfaces_refine: a Materials deck, whose levelset bands always refine;
+// the box inside the domain).
+RefinementSpec read_refinement(const Teuchos::ParameterList& p, const MeshSpec& mesh, bool interfaces_refine = false);
 
 }  // namespace pbxshock

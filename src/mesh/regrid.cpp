@@ -69,6 +69,18 @@ std::vector<int> built_partition(const std::vector<int>& aligned, const std::vec
   return built;
 }
 
+// The bitwise OR of the 2^dim fine cells' bits at(i, j, k) (a pack of bit flags: a cell of
+// the coarse leaf is unbonded for a pair where any of its children is).
+template <class FineAt>
+Real restricted_bits(const FineAt& at, int dim) {
+  long bits = 0;
+  const int nk = dim >= 3 ? 2 : 1, nj = dim >= 2 ? 2 : 1;
+  for (int k = 0; k < nk; ++k)
+    for (int j = 0; j < nj; ++j)
+      for (int i = 0; i < 2; ++i) bits |= long(at(i, j, k));
+  return Real(bits);
+}
+
 // New patch `np` (leaf loc) of `out` from old data `in` on the old mesh (its ghosts filled).
 void build_leaf(const Mesh& old_mesh, const HostPack& in, const LogicalLocation& loc, const LeafSource& src,
                 ProlongationSlope slope, HostPack& out, int np) {
@@ -118,7 +130,7 @@ void build_leaf(const Mesh& old_mesh, const HostPack& in, const LogicalLocation&
         const int q = local_of(old_mesh.tree().find(child_loc));
         for (int v = 0; v < nv; ++v) {
           auto at = [&](int ox, int oy, int oz) { return in(q, v, fc[2] + oz, fc[1] + oy, fc[0] + ox); };
-          out(np, v, ok, oj, oi) = restricted_value(at, s.dim);
+          out(np, v, ok, oj, oi) = slope == ProlongationSlope::bit_flags ? restricted_bits(at, s.dim) : restricted_value(at, s.dim);
         }
       }
 }

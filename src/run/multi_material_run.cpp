@@ -11,7 +11,9 @@
 #include "geometry/device_shape.hpp"
 #include "ic/set_initial_state.hpp"
 #include "levelset/non_penetration.hpp"
+#include "mesh/halo_plan.hpp"
 #include "mesh/patch_corners.hpp"
+#include "mesh/patch_costs.hpp"
 #include "reduce/reaction_totals.hpp"
 #include "reduce/totals.hpp"
 #include "reduce/void_volume.hpp"
@@ -169,8 +171,9 @@ std::vector<double> MultiMaterialRun::history_values() {
     local_max_T = std::max(local_max_T, double(r.max_temperature));
     for (int n = 0; n < int(hot_T.size()); ++n) local[at_hot + n] += r.hot_volume[n];
   }
-  const MeshSpec& spec = mesh_.spec();
-  local[at_void] = void_volume(mesh_.shape(), phi, mesh_.cell_volume(), Real((spec.hi[0] - spec.lo[0]) / spec.cells[0]));
+  // The cell-wide ramp of the void fraction in the finest cells, where the interfaces lie.
+  const Real h = Real(mesh_.finest_spacing());
+  local[at_void] = void_volume(mesh_.shape(), phi, mesh_.cell_volume(), h);
   MPI_Reduce(local.data(), total.data(), int(total.size()), MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
   MPI_Reduce(&local_max_T, &max_T, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
   // Cells within half a cell of a debonded mid-surface, times the spacing: a length in 2D.
@@ -179,7 +182,7 @@ std::vector<double> MultiMaterialRun::history_values() {
   std::vector<double> v(total.begin(), total.begin() + at_mass);
   v.push_back(max_T);
   v.insert(v.end(), total.begin() + at_mass, total.begin() + at_void);
-  v.push_back(double(debonded) * (spec.hi[0] - spec.lo[0]) / spec.cells[0]);
+  v.push_back(double(debonded) * h);
   v.insert(v.end(), total.begin() + at_void, total.end());
   return v;
 }
@@ -203,17 +206,59 @@ void MultiMaterialRun::restarted(const RunClock& clock) {
   solver_->fill_ghosts();
 }
 
-std::vector<Pack5> MultiMaterialRun::regrid_state() {
-  throw std::logic_error("MultiMaterialRun: regridding a Materials run is not built");
+std::vector<CarriedPack> MultiMaterialRun::regrid_state() {
+  std::vector<CarriedPack> packs;
+  for (int m = 0; m < solver_->count(); ++m) packs.push_back({solver_->conserved(m), ProlongationSlope::limited});
+  packs.push_back({solver_->levelsets().phi(), ProlongationSlope::central});
+  packs.push_back({solver_->interface_state(), ProlongationSlope::bit_flags});
+  return packs;
 }
-std::vector<double> MultiMaterialRun::patch_costs(long) const {
-  throw std::logic_error("MultiMaterialRun: regridding a Materials run is not built");
+
+void MultiMaterialRun::adopt_regridded_state(const std::vector<CarriedPack>& state, long steps) {
+  const int nmat = solver_->count();
+  if (int(state.size()) != nmat + 2)
+    throw std::logic_error("MultiMaterialRun::adopt_regridded_state: every material's pack, the levelsets, the bond state");
+  // Same shapes: each spans this mesh's local patches.
+  for (int m = 0; m < nmat; ++m) Kokkos::deep_copy(solver_->conserved(m), state[m].pack);
+  Kokkos::deep_copy(solver_->levelsets().phi(), state[nmat].pack);
+  Kokkos::deep_copy(solver_->interface_state(), state[nmat + 1].pack);
+  // The prolonged levelsets are smooth but not signed distances: reinitialized (the contours
+  // held), then the ghost bands rebuilt, and the schedules continue from the run's step.
+  solver_->set_steps(steps);
+  solver_->levelsets().fill_ghosts();
+  solver_->levelsets().reinitialize_all();
+  solver_->fill_ghosts();
 }
-void MultiMaterialRun::fill_state_ghosts() {
-  throw std::logic_error("MultiMaterialRun: regridding a Materials run is not built");
+
+RefinementInputs MultiMaterialRun::refinement_inputs() {
+  // The composite density (each cell its material's; compute_output_fields has run), with
+  // ghost cells, so that a jump across a patch face counts.
+  const int density_field = field_index_of(field_list_, "density");
+  const auto& s = mesh_.shape();
+  if (!density_.data()) density_ = Pack5("refinement_density", mesh_.num_local(), 1, s.total(2), s.total(1), s.total(0));
+  Kokkos::deep_copy(Kokkos::subview(density_, Kokkos::ALL, 0, Kokkos::ALL, Kokkos::ALL, Kokkos::ALL),
+                    Kokkos::subview(composite_, Kokkos::ALL, density_field, Kokkos::ALL, Kokkos::ALL, Kokkos::ALL));
+  exchange_halos(mesh_.halo(), density_);
+  RefinementInputs in;
+  in.density = density_;
+  in.density_var = 0;
+  in.levelsets = solver_->levelsets().phi();
+  // Inside the band by half a finest cell: a clamped cell's value can come back from the
+  // advection or a regrid an ulp inside the band's edge, and such a cell holds no interface.
+  in.interface_band = solver_->levelsets().band() - Real(0.5 * mesh_.finest_spacing());
+  return in;
 }
-void MultiMaterialRun::adopt_regridded_state(const std::vector<Pack5>&) {
-  throw std::logic_error("MultiMaterialRun: regridding a Materials run is not built");
+
+std::vector<double> MultiMaterialRun::patch_costs(long steps) const {
+  std::vector<double> costs(mesh_.num_local(), 0.0);
+  const long cells = mesh_.shape().interior_cells();
+  for (int m = 0; m < solver_->count(); ++m) {
+    const std::vector<int> active = solver_->active_patch_flags(m);
+    const std::vector<long> substeps = solver_->material_solver(m).patch_chemistry_substeps();  // empty without chemistry
+    for (int p = 0; p < mesh_.num_local(); ++p)
+      if (active[p]) costs[p] += patch_cost(cells, substeps.empty() ? 0 : substeps[p], steps);
+  }
+  return costs;
 }
 
 }  // namespace pbxshock

@@ -30,11 +30,13 @@ class MultiMaterialRun : public RunModel {
   std::vector<double> history_values() override;
   std::vector<PackField> checkpoint_fields() override;
   void restarted(const RunClock& clock) override;
-  // Not built: the ghost-fluid method on refined meshes (read_run_config refuses Materials
-  // with Mesh/max_level > 0, so these are never reached). Throw std::logic_error.
-  std::vector<Pack5> regrid_state() override;
-  void adopt_regridded_state(const std::vector<Pack5>& state) override;
-  void fill_state_ghosts() override;
+  // A regrid carries every material's pack (limited), the levelsets (central, reinitialized
+  // after the regrid) and the bond state (bit flags). The refinement criteria read the
+  // composite density and keep every levelset's narrow band on the finest level.
+  std::vector<CarriedPack> regrid_state() override;
+  void adopt_regridded_state(const std::vector<CarriedPack>& state, long steps) override;
+  RefinementInputs refinement_inputs() override;
+  // A patch costs its cells once for each material updated on it, plus its chemistry.
   std::vector<double> patch_costs(long steps) const override;
 
   GhostFluidSolver& solver() { return *solver_; }
@@ -49,6 +51,7 @@ class MultiMaterialRun : public RunModel {
   MaterialFieldPacks per_material_;
   Pack5 composite_;
   Pack5 debonded_;  // 0/1 beside debonded interfaces (output field `debonded`)
+  Pack5 density_;   // the composite density with ghost cells, for the refinement criterion
 };
 
 // The layout the mesh's halo exchange must move: the widest material's (several materials),

@@ -58,18 +58,15 @@ RunConfig read_run_config(const Teuchos::ParameterList& user, Teuchos::Parameter
   c.time = read_time(p.sublist("Time"));
   c.scheme = read_numerics(p.sublist("Numerics"));
   c.mesh = read_mesh(p.sublist("Mesh"));
-  c.refinement = read_refinement(p.sublist("Refinement"), c.mesh);
+  const bool several = p.sublist("Materials").numParams() > 0;
+  c.refinement = read_refinement(p.sublist("Refinement"), c.mesh, several);
   c.boundaries = read_boundaries(p.sublist("Boundary"), c.mesh.dim);
   c.geometry = read_geometry(p.sublist("Geometry"));
-  const bool several = p.sublist("Materials").numParams() > 0;
   if (several) {
     if (user.isSublist("Material"))
       throw InputError("Material: give either Material (one material filling the domain) or Materials (several), not both");
     if (user.isSublist("Initial Condition"))
       throw InputError("Initial Condition: with Materials, each material has its own (Materials/<name>/Initial Condition)");
-    if (c.mesh.max_level > 0)
-      throw InputError("Mesh/max_level: " + std::to_string(c.mesh.max_level) + " with Materials; the ghost-fluid "
-                       "method does not run on refined meshes yet, so a Materials deck needs a uniform mesh (max_level 0)");
     c.materials = read_materials(p.sublist("Materials"), c.geometry, c.mesh.dim, c.time.end_time);
     c.interfaces = read_interfaces(p.sublist("Interfaces"), c.materials);
     c.levelsets = read_levelset_control(p.sublist("Levelsets"));
@@ -83,13 +80,6 @@ RunConfig read_run_config(const Teuchos::ParameterList& user, Teuchos::Parameter
       throw InputError("Geometry: shapes given, but only Materials fill shapes (this deck has one Material filling the domain)");
     c.material = read_material(p.sublist("Material"), c.mesh.dim, c.time.end_time, &c.material_summary);
     c.initial = read_initial_condition(p.sublist("Initial Condition"), c.material, c.mesh.dim);
-    // The flux correction at coarse-fine faces covers the flux kernel's fluxes only; the heat
-    // flux and the viscous stress are added after it, with differences of same-level ghosts.
-    if (c.mesh.max_level > 0 && (c.material.conduction || has_viscous_stress(c.material)))
-      throw InputError("Mesh/max_level: " + std::to_string(c.mesh.max_level) + " with a material that " +
-                       (c.material.conduction ? "conducts heat" : "has a viscous stress (Maxwell branches or melt)") +
-                       "; those fluxes are not corrected at coarse-fine faces yet, so the run would not conserve "
-                       "energy and momentum: use a uniform mesh (max_level 0)");
     set_piston_inflow_states(c.boundaries, c.material, c.initial, c.mesh);
   }
   c.output = read_output(p.sublist("Output"), p.sublist("Probes"), c.mesh);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "amr/coarse_fine_ops.hpp"
 #include "io/checkpoint.hpp"
 #include "io/hdf5_patch_file.hpp"
 #include "input/param_spec.hpp"
@@ -34,6 +35,30 @@ inline HotspotThresholds hotspot_thresholds(const std::vector<double>& temperatu
     if (h.count < kMaxHotspotThresholds) h.temperature[h.count++] = Real(T);
   return h;
 }
+
+// Where field `name` is in a list of output fields (-1 if absent).
+inline int field_index_of(const std::vector<OutputField>& list, const std::string& name) {
+  for (size_t f = 0; f < list.size(); ++f)
+    if (list[f].name == name) return int(f);
+  return -1;
+}
+
+// A pack of state a regrid carries (mesh/regrid.hpp), with how it is prolonged: limited for a
+// state, central for levelsets, bit_flags for the bond state.
+struct CarriedPack {
+  Pack5 pack;
+  ProlongationSlope slope;
+};
+
+// What the refinement criteria (amr/refinement_indicator.hpp) read of a run: a pack holding
+// the density as variable density_var, ghost cells filled, and the levelsets whose narrow
+// bands (|phi| < interface_band) must lie on the finest level (empty: none).
+struct RefinementInputs {
+  Pack5 density;
+  int density_var = 0;
+  Pack5 levelsets;
+  Real interface_band = 0;
+};
 
 class RunModel {
  public:
@@ -66,15 +91,17 @@ class RunModel {
   virtual void restarted(const RunClock& clock) = 0;
 
   // Adaptive refinement (mesh/regrid.hpp): handles to the packs of state a regrid carries onto
-  // the new leaves, and, on a model built anew on the regridded mesh, taking them over.
-  // The first pack's variable cons::density is the density (the refinement criterion reads it).
-  virtual std::vector<Pack5> regrid_state() = 0;
-  // Fills the ghost cells of every regrid_state() pack from the current interior.
-  virtual void fill_state_ghosts() = 0;
+  // the new leaves, each with its prolongation, and, on a model built anew on the regridded
+  // mesh, taking them over (steps: the run's steps so far, which schedules such as the
+  // levelsets' reinitialization count from).
+  virtual std::vector<CarriedPack> regrid_state() = 0;
+  virtual void adopt_regridded_state(const std::vector<CarriedPack>& state, long steps) = 0;
+  // What the refinement criteria read, after compute_output_fields() (collective: it fills
+  // the density's ghost cells).
+  virtual RefinementInputs refinement_inputs() = 0;
   // The measured cost per step of each local patch over the `steps` steps this model has
   // taken (mesh/patch_costs.hpp), the weight of the partition after a regrid.
   virtual std::vector<double> patch_costs(long steps) const = 0;
-  virtual void adopt_regridded_state(const std::vector<Pack5>& state) = 0;
 };
 
 }  // namespace pbxshock

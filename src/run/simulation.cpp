@@ -140,8 +140,11 @@ std::vector<int> Simulation::regrid_flags() {  // every patch's, by gid
   if (r.pressure_jump > 0) c.pressure_field = field_index("pressure"), c.pressure_jump = r.pressure_jump;
   if (r.temperature > 0) c.temperature_field = field_index("temperature"), c.temperature = r.temperature;
   model_->compute_output_fields();
-  model_->fill_state_ghosts();
-  const RealView1 scores = refinement_scores(mesh_->shape(), model_->regrid_state()[0], model_->output_field_pack(), c);
+  const RefinementInputs in = model_->refinement_inputs();
+  if (c.density_var >= 0) c.density_var = in.density_var;
+  c.levelsets = in.levelsets;
+  c.interface_band = in.interface_band;
+  const RealView1 scores = refinement_scores(mesh_->shape(), in.density, model_->output_field_pack(), c);
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), scores);
   std::vector<double> local(h.data(), h.data() + h.extent(0));
   return refinement_flags(*mesh_, local, r);
@@ -167,9 +170,9 @@ bool Simulation::regrid_mesh(bool carry_state) {
   last_patch_costs_ = costs;
   std::vector<int> flags;
   for (int g : mesh_->local_gids()) flags.push_back(all_flags[g]);
-  std::vector<Pack5> state = carry_state ? model_->regrid_state() : std::vector<Pack5>();
+  std::vector<CarriedPack> state = carry_state ? model_->regrid_state() : std::vector<CarriedPack>();
   std::vector<RegridPack> packs;
-  for (auto& pack : state) packs.push_back({&pack, ProlongationSlope::limited});
+  for (auto& carried : state) packs.push_back({&carried.pack, carried.slope});
   RegridResult result = regrid(*mesh_, flags, packs, balanced);
   // The model holds the old mesh by reference: it goes first. The new one is built on the new
   // mesh, as a restart from a checkpoint of this step builds it.
@@ -177,7 +180,7 @@ bool Simulation::regrid_mesh(bool carry_state) {
   mesh_ = std::move(result.mesh);
   model_ = make_model(*mesh_);
   steps_on_model_ = 0;
-  if (carry_state) model_->adopt_regridded_state(state);
+  if (carry_state) model_->adopt_regridded_state(state, clock_.step);
   if (probes_) probes_->relocate(*mesh_);
   return true;
 }
@@ -223,12 +226,7 @@ std::string Simulation::patches_per_level() const {
 
 Simulation::~Simulation() = default;
 
-int Simulation::field_index(const std::string& name) const {
-  const auto& list = model_->field_list();
-  for (size_t f = 0; f < list.size(); ++f)
-    if (list[f].name == name) return int(f);
-  return -1;
-}
+int Simulation::field_index(const std::string& name) const { return field_index_of(model_->field_list(), name); }
 
 HydroSolver& Simulation::solver() {
   auto* single = dynamic_cast<SingleMaterialRun*>(model_.get());

@@ -61,9 +61,17 @@ std::vector<double> SingleMaterialRun::history_values() {
   return v;
 }
 
-void SingleMaterialRun::adopt_regridded_state(const std::vector<Pack5>& state) {
+void SingleMaterialRun::adopt_regridded_state(const std::vector<CarriedPack>& state, long) {
   if (state.size() != 1) throw std::logic_error("SingleMaterialRun::adopt_regridded_state: one pack, the conserved state");
-  Kokkos::deep_copy(solver_.conserved(), state[0]);  // same shape: both span this mesh's local patches
+  Kokkos::deep_copy(solver_.conserved(), state[0].pack);  // same shape: both span this mesh's local patches
+}
+
+RefinementInputs SingleMaterialRun::refinement_inputs() {
+  solver_.fill_ghosts(solver_.conserved(), true);
+  RefinementInputs in;
+  in.density = solver_.conserved();
+  in.density_var = cons::density;
+  return in;
 }
 
 std::vector<double> SingleMaterialRun::patch_costs(long steps) const {

@@ -23,9 +23,9 @@ class SingleMaterialRun : public RunModel {
   std::vector<double> history_values() override;
   std::vector<PackField> checkpoint_fields() override;
   void restarted(const RunClock&) override {}
-  std::vector<Pack5> regrid_state() override { return {solver_.conserved()}; }
-  void adopt_regridded_state(const std::vector<Pack5>& state) override;
-  void fill_state_ghosts() override { solver_.fill_ghosts(solver_.conserved(), true); }
+  std::vector<CarriedPack> regrid_state() override { return {{solver_.conserved(), ProlongationSlope::limited}}; }
+  void adopt_regridded_state(const std::vector<CarriedPack>& state, long steps) override;
+  RefinementInputs refinement_inputs() override;
   std::vector<double> patch_costs(long steps) const override;
 
   HydroSolver& solver() { return solver_; }

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/error.hpp"
+#include "core/mpi_broadcast.hpp"
 #include "gfm/contact_closure.hpp"
 #include "gfm/debonded_interface.hpp"
 #include "gfm/interface_state_transport.hpp"
@@ -64,7 +66,8 @@ GhostFluidSolver::GhostFluidSolver(Mesh& mesh, const std::vector<GhostFluidMater
   }
   Kokkos::deep_copy(device_.far_state, far);
   // One spacing: the ghost band and probes are measured in it, and a band of 3.5 of the smaller
-  // spacing would leave ENO3 stencils along a coarser direction reading far states.
+  // spacing would leave ENO3 stencils along a coarser direction reading far states. On a
+  // refined mesh it is the finest level's: every interface lies there (check_interface_levels).
   double h = 1e300, h_max = 0;
   for (int d = 0; d < s.dim; ++d) {
     const double spacing = (mesh.spec().hi[d] - mesh.spec().lo[d]) / double(mesh.spec().cells[d]);
@@ -74,6 +77,7 @@ GhostFluidSolver::GhostFluidSolver(Mesh& mesh, const std::vector<GhostFluidMater
   if (h_max > h * (1 + 1e-12))
     throw std::invalid_argument("GhostFluidSolver: cells must be square (cubes in 3D): spacings from " +
                                 std::to_string(h) + " to " + std::to_string(h_max) + " m");
+  h = mesh.finest_spacing();
   spacing_ = h;
   band_.depth = (eno3_ghosts + 0.5) * h;
   band_.probe_distance = 1.5 * h;
@@ -185,12 +189,13 @@ void GhostFluidSolver::close_interfaces() {
 }
 
 void GhostFluidSolver::select_active_patches() {
-  if (!settings_.skip_far_patches) return;
+  const bool refined = mesh_.tree().max_level() > 0;
+  if (!settings_.skip_far_patches && !refined) return;
   // A cell a stage must update is real or becomes real within the step: within the ghost
   // band (whose cells the extension rewrites anyway) and two cells for the interface's motion
   // in one step (under half a cell at CFL 0.5) and a contact closure (half the gap).
   const Real reach = band_.depth + 2 * spacing_;
-  for (int m = 0; m < count(); ++m) {
+  for (int m = 0; m < count() && settings_.skip_far_patches; ++m) {
     mark_patches_near_material(mesh_.shape(), levelsets_.phi(), m, reach, near_[m]);
     solvers_[m]->set_active_patches(patch_set_from_flags(near_[m], active_ids_[m]));
   }
@@ -198,6 +203,39 @@ void GhostFluidSolver::select_active_patches() {
   // the step's start, for the same reasons; its probes read up to gfm_ghost_layers out, so only
   // its patch needs the deeper ghost layers.
   mark_patches_near_interfaces(mesh_.shape(), levelsets_.phi(), reach, 2 * spacing_, interface_patches_);
+  if (refined) check_interface_levels();
+}
+
+void GhostFluidSolver::check_interface_levels() const {
+  // The ghost band, its probes and the contact gap are measured in the finest cells: a patch
+  // that may hold a ghost band must be on the finest level. The levelset-band criterion keeps
+  // every narrow band there, with a buffer of one patch (Simulation::regrid_flags); an
+  // interface that outruns it between regrids stops the run here rather than be coupled on
+  // coarser cells.
+  auto near = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), interface_patches_);
+  std::string where;
+  for (int p = 0; p < mesh_.num_local() && where.empty(); ++p) {
+    const int gid = mesh_.local_gids()[p];
+    const int level = mesh_.tree().leaf(gid).level;
+    if (near(p) && level < mesh_.tree().max_level())
+      where = "patch " + std::to_string(gid) + " (level " + std::to_string(level) + " of " +
+              std::to_string(mesh_.tree().max_level()) + ")";
+  }
+  int root;
+  const std::string text = first_rank_text(where, &root);
+  if (!text.empty())
+    throw CollectiveRunError("an interface came within the ghost band of " + text +
+                             ", coarser than the finest level: regrid more often (Refinement/regrid_every) or "
+                             "widen the levelset band (Levelsets/band_cells)");
+}
+
+std::vector<int> GhostFluidSolver::active_patch_flags(int m) const {
+  const PatchSet& set = solvers_[m]->active_patches();
+  std::vector<int> flags(mesh_.num_local(), 1);
+  if (set.all()) return flags;
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), set.flags);
+  for (int p = 0; p < mesh_.num_local(); ++p) flags[p] = h(p) != 0;
+  return flags;
 }
 
 int GhostFluidSolver::active_patch_count(int m) const {

@@ -77,8 +77,10 @@ class GhostFluidSolver {
   long steps() const { return steps_; }
   // Steps taken before (a restart): the reinitialization schedule counts from them.
   void set_steps(long steps) { steps_ = steps; }
-  // How many local patches material m's last step updated.
+  // How many local patches material m's last step updated, and which (1: updated).
   int active_patch_count(int m) const;
+  std::vector<int> active_patch_flags(int m) const;
+  const HydroSolver& material_solver(int m) const { return *solvers_[m]; }
   // Exchanges every pack's halos, extends every material into its ghost band and exchanges
   // again, so ghost bands are current (done by step; call it after setting the state).
   void fill_ghosts();
@@ -92,8 +94,12 @@ class GhostFluidSolver {
  private:
   void set_interface_laws(const GhostFluidSettings& settings, double h);
   void close_interfaces();
-  // Sets each material's active patches from the levelsets (settings_.skip_far_patches).
+  // Sets each material's active patches from the levelsets (settings_.skip_far_patches) and,
+  // on a refined mesh, checks that the interfaces lie on the finest level.
   void select_active_patches();
+  // Collective: throws CollectiveRunError where a patch coarser than the finest level may hold
+  // a ghost band this step (interface_patches_).
+  void check_interface_levels() const;
   // How far from a mid-surface the bond state is carried and gaps closed: the ghost band, its
   // probes and the contact gap.
   Real interface_reach() const { return band_.depth + band_.probe_distance + laws_.contact_gap; }

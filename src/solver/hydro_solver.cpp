@@ -136,17 +136,24 @@ void HydroSolver::compute_rate(const Pack5& u, double dt) {
   // limiter bounds the fluxes for that step.
   // On a refined mesh the sweeps also store the patches' boundary face fluxes, and the
   // coarse cells at coarse-fine faces then take the fine fluxes (amr/flux_correction.hpp).
+  // A material updated on part of the patches (one among several, solver/ghost_fluid_solver.hpp)
+  // stores the faces of its active patches only; a coarse cell beside an inactive fine patch
+  // then takes stale fine fluxes. Such a cell lies beyond the material's ghost band for the
+  // whole step (the inactive patch's cells are all deeper than the band and two cells; the
+  // coarse cell's centre is 1.5 fine cells from them, and the interface moves under one cell
+  // in a step), so it is never a real cell, and the next ghost fill gives it the far state.
   FluxCorrectionPlan& correction = mesh_.flux_correction();
-  if (correction.has_work() && !active_.all())
-    throw std::logic_error("HydroSolver: flux correction of a material updated on part of the patches is not built yet");
   add_flux_divergence<0>(material_, scheme_, s, u, mesh_.dx(), du_, false, dt, active_, boundary_faces_.dir[0]);
   if (s.dim > 1) add_flux_divergence<1>(material_, scheme_, s, u, mesh_.dx(), du_, true, dt, active_, boundary_faces_.dir[1]);
   if (s.dim > 2) add_flux_divergence<2>(material_, scheme_, s, u, mesh_.dx(), du_, true, dt, active_, boundary_faces_.dir[2]);
-  correct_coarse_fine_fluxes(correction, boundary_faces_, transported_variables(material_.vars), s, mesh_.dx(), du_);
   if (needs_temperature(material_)) compute_temperature(material_, s, u, temperature_, conductivity_, active_);
   if (viscosity_.data()) compute_cell_viscosity(material_, s, u, temperature_, viscosity_, active_);
-  add_stress_rate(material_, s, u, temperature_, viscosity_, mesh_.dx(), du_, active_);
-  add_conduction(material_, s, temperature_, conductivity_, mesh_.dx(), du_, active_);
+  // The viscous tractions and heat fluxes join the stored boundary faces, so that the
+  // correction replaces every part of a coarse face's flux.
+  const DiffusiveFaceStore faces = correction.has_work() ? DiffusiveFaceStore(boundary_faces_, s) : DiffusiveFaceStore();
+  add_stress_rate(material_, s, u, temperature_, viscosity_, mesh_.dx(), du_, active_, faces);
+  add_conduction(material_, s, temperature_, conductivity_, mesh_.dx(), du_, active_, faces);
+  correct_coarse_fine_fluxes(correction, boundary_faces_, transported_variables(material_.vars), s, mesh_.dx(), du_);
 }
 
 void HydroSolver::step(double dt) {

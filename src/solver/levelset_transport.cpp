@@ -24,9 +24,9 @@ LevelsetTransport::LevelsetTransport(Mesh& mesh, int count, const LevelsetSettin
   near_ = IntView1("levelset_patch_near_contour", np);
   near_ids_ = IntView1("levelset_patches_near_contour", np);
   x0_ = patch_corners(mesh);
-  h_ = 1e300;
-  for (int p = 0; p < np; ++p)
-    for (int d = 0; d < s.dim; ++d) h_ = std::min(h_, mesh.geometry(p).dx[d]);
+  // The finest spacing of the tree, the same on every rank (a rank's own patches may all be
+  // coarser, or none): the band is measured in the cells where the interfaces lie.
+  h_ = Real(mesh.finest_spacing());
   band_ = settings.band_cells * h_;
 }
 
