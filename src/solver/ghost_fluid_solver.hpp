@@ -9,7 +9,10 @@
 // cohesive strength, debonding for good where the interfacial tension exceeds it, or
 // unilateral; after each step the bond state is carried with the interfaces
 // (gfm/interface_state_transport.hpp) and touching surfaces are closed into contacts
-// (gfm/contact_closure.hpp). Chemistry runs in each material's own cells only. Not done yet:
+// (gfm/contact_closure.hpp). Chemistry runs in each material's own cells only. On a refined
+// mesh the band, probes and gaps are measured in the finest cells, where every interface must
+// lie (the levelset-band refinement criterion keeps them there; check_interface_levels stops
+// a run where one escapes). Not done yet:
 // the levelset band beyond the ghost band moves with the far state's velocity (keep it at rest).
 // Tested by unit_tests/test_ghost_fluid.cpp; decks run it through run/multi_material_run.hpp.
 #pragma once
