@@ -72,7 +72,8 @@ ListSpec levelset_parameters() {
   s.doc = "Transport and reinitialization of the materials' levelsets (used with Materials only; docs/numerics.md).";
   s.real("band_cells", 8, "cells",
          "Half-width of the narrow band the levelsets are computed in; beyond it they are held at +-band. It must "
-         "reach past the ghost band (3.5 cells) and its probes (1.5 cells).",
+         "reach past the ghost band (3.5 cells) and its probes (1.5 cells). On a refined mesh these are cells of the "
+         "finest level, and every patch the band reaches is kept there (Refinement).",
          5.5, 100)
       .integer("reinit_interval", 5, "Steps between reinitializations to a signed distance (0: never).", 0, 1000000)
       .integer("reinit_iterations", 10, "Pseudo-time steps (TVD-RK3) of one reinitialization.", 1, 1000)
