@@ -131,6 +131,8 @@ TEST(RefinedGhostFluid, ShockBubbleOnTwoLevelsIsCloserToTheFineRunThanTheBaseMes
 TEST(RefinedGhostFluid, RefinedEverywhereGivesTheUniformFineRunBitForBit) {
   // A static box over the whole domain puts every patch on level 1 before the first step:
   // the run must be the uniform run of level 1's cells, bit for bit.
+  PBX_SKIP_UNDER_ASAN("two bubble runs take 97 s under ASan; the carried-disk tests and cross.three_phase_refined_* run "
+                      "the refined ghost-fluid path there");
   std::ostringstream log;
   auto refined = testing_helpers::run_deck(bubble_deck("refined_bubble_everywhere", 120, 1)
                                                .set("Time/end_time", 100e-6)
@@ -156,6 +158,8 @@ TEST(RefinedGhostFluid, RefinedEverywhereGivesTheUniformFineRunBitForBit) {
 TEST(RefinedGhostFluid, SkippingFarPatchesGivesTheSameBitsOnARefinedMesh) {
   // Each material is updated only on the patches near it, and the flux correction then reads
   // the fine faces of those patches only (solver/hydro_solver.cpp says why that is exact).
+  PBX_SKIP_UNDER_ASAN("two bubble runs take 92 s under ASan; the carried-disk tests and cross.three_phase_refined_* run "
+                      "the refined ghost-fluid path there");
   std::ostringstream log;
   auto skip = testing_helpers::run_deck(bubble_deck("refined_bubble_skip", 120, 1).set("Time/end_time", 100e-6), log);
   auto every = testing_helpers::run_deck(
