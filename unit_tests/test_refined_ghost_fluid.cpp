@@ -103,7 +103,8 @@ long patches_on_level(const Mesh& mesh, int level) {
 }  // namespace
 
 TEST(RefinedGhostFluid, ShockBubbleOnTwoLevelsIsCloserToTheFineRunThanTheBaseMesh) {
-  PBX_SKIP_UNDER_ASAN("three runs of the bubble (16 s here); the other RefinedGhostFluid tests run the same kernels there");
+  PBX_SKIP_UNDER_ASAN("three runs of the bubble (16 s here); the carried-disk tests and cross.three_phase_refined_* run "
+                      "the refined ghost-fluid path there");
   std::ostringstream log;
   auto fine = testing_helpers::run_deck(bubble_deck("refined_bubble_fine", 240, 0), log);
   auto coarse = testing_helpers::run_deck(bubble_deck("refined_bubble_coarse", 120, 0), log);
