@@ -203,7 +203,6 @@ void GhostFluidSolver::select_active_patches() {
   // the step's start, for the same reasons; its probes read up to gfm_ghost_layers out, so only
   // its patch needs the deeper ghost layers.
   mark_patches_near_interfaces(mesh_.shape(), levelsets_.phi(), reach, 2 * spacing_, interface_patches_);
-  if (refined) check_interface_levels();
 }
 
 void GhostFluidSolver::check_interface_levels() const {
@@ -251,6 +250,9 @@ void GhostFluidSolver::step(double dt) {
     reacts = reacts || solvers_[m]->material().reactive;
   }
   select_active_patches();
+  // Once per step, here rather than in select_active_patches: stable_dt selected the same
+  // patches from the same levelsets.
+  if (mesh_.tree().max_level() > 0) check_interface_levels();
   for (int stage = 0; stage < 3; ++stage) {
     // The ghosts of the last step's end are still current unless chemistry changed the state.
     if (stage > 0 || reacts || !ghosts_current_) fill_ghosts();

@@ -97,8 +97,8 @@ class GhostFluidSolver {
  private:
   void set_interface_laws(const GhostFluidSettings& settings, double h);
   void close_interfaces();
-  // Sets each material's active patches from the levelsets (settings_.skip_far_patches) and,
-  // on a refined mesh, checks that the interfaces lie on the finest level.
+  // Sets each material's active patches from the levelsets (settings_.skip_far_patches) and
+  // the patches that may hold a ghost band (always on a refined mesh, for the check below).
   void select_active_patches();
   // Collective: throws CollectiveRunError where a patch coarser than the finest level may hold
   // a ghost band this step (interface_patches_).
