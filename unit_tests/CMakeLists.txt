@@ -96,6 +96,16 @@ add_test(NAME plots.three_phase_run COMMAND bash -c
   "out=$(/usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/plot_run.py ${CMAKE_CURRENT_BINARY_DIR}/cross_three_phase_reference --maps pressure,speed,schlieren) || exit 1; echo \"$out\"; n=0; for f in $out; do [ -s \"$f\" ] && n=$((n+1)); done; [ $n -eq 7 ]")
 set_tests_properties(plots.three_phase_run PROPERTIES FIXTURES_REQUIRED cross_three_phase_reference TIMEOUT 120
                      ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+# scripts/pbx_fields.py's resampling of refined dumps onto the finest grid, cell by cell
+# against the patches it read (scripts/check_pbx_fields.py): a single gas on levels 1 and 2,
+# and three phases (per-material fields, NaN outside their material) on levels 0 and 1.
+add_test(NAME scripts.pbx_fields_resamples_refined_dumps COMMAND /usr/bin/python3
+         ${PROJECT_SOURCE_DIR}/scripts/check_pbx_fields.py
+         ${CMAKE_CURRENT_BINARY_DIR}/cross_refined_reference/fields_000001.h5
+         ${CMAKE_CURRENT_BINARY_DIR}/cross_three_phase_refined_reference/fields_000001.h5)
+set_tests_properties(scripts.pbx_fields_resamples_refined_dumps PROPERTIES
+                     FIXTURES_REQUIRED "cross_refined_reference;cross_three_phase_refined_reference"
+                     TIMEOUT 120 ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 # A bad deck on 2 ranks: exit code 2, the message once, no hang.
 string(REPLACE ";" " " PBX_MPI_FLAGS_TEXT "${PBX_MPI_FLAGS}")
 add_test(NAME mpi2.bad_deck_exits_2 COMMAND bash -c
