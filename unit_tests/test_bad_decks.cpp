@@ -110,6 +110,10 @@ TEST(BadDecks, EachIsRejectedWithItsOwnMessage) {
        "Refinement/box_x_min: the static box [2, 3] m lies outside the domain along x"},
       {"coarsen_range", deck("coarsen_range").set("Refinement/coarsen_fraction", 1.0).xml(),
        "Refinement/coarsen_fraction: 1 is out of range; allowed: double in (0, 1)"},
+      // 2 cells against a front's 0.5 x 5 = 2.5 between regrids.
+      {"buffer_too_thin", deck("buffer_too_thin").set("Mesh/max_level", 1).set("Refinement/buffer_cells", 2).xml(),
+       "Refinement/buffer_cells: 2 cells is less than a front may cross between two regrids (Time/cfl 0.5 x "
+       "regrid_every 5)"},
   };
   ASSERT_GE(cases.size(), 10u);
   for (const auto& c : cases) expect_rejected(c);

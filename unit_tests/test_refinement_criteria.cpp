@@ -1,11 +1,14 @@
 // The refinement criteria of a run (Refinement sublist): the per-patch scores of the
 // indicator kernel against values worked out by hand on small fields, and the flags decided
-// from them: a hot patch refines with the patches that touch it (the one-patch buffer), the
+// from them: a hot patch refines with the patches that touch it (the one-patch buffer, or
+// those its hot cells come within Refinement/buffer_cells of), the
 // static box refines what it touches, and fine patches coarsen only below the hysteresis band;
 // the costs new leaves inherit for the load balance.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <utility>
 
 #include "amr/refinement_indicator.hpp"
 #include "gas_box.hpp"
@@ -108,6 +111,17 @@ TEST(RefinementCriteria, LevelsetNarrowBandsScoreForTheFinestLevel) {
   EXPECT_EQ(scores(1), 2.0);
   EXPECT_EQ(scores(2), 0.0);
   EXPECT_EQ(scores(3), 2.0);
+  // Where the hot cells lie, from the first interior cell: patch 1's one cell (7 - 3, 4 - 3);
+  // all of patch 3 (|i - 7| <= 4 on its interior columns 3..10); none in patches 0 and 2.
+  const auto hot = Kokkos::create_mirror_view_and_copy(
+      Kokkos::HostSpace(), refinement_scores_and_hot_cells(s, fields, fields, c).hot_cells);
+  const int want1[6] = {4, 4, 1, 1, 0, 0}, want3[6] = {0, 7, 0, 7, 0, 0};
+  for (int b = 0; b < 6; ++b) {
+    EXPECT_EQ(hot(1, b), want1[b]) << b;
+    EXPECT_EQ(hot(3, b), want3[b]) << b;
+  }
+  for (int p : {0, 2})
+    for (int d = 0; d < 3; ++d) EXPECT_GT(hot(p, 2 * d), hot(p, 2 * d + 1)) << p << " " << d;
   // Off without a band.
   c.interface_band = 0;
   scores = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), refinement_scores(s, fields, fields, c));
@@ -115,7 +129,11 @@ TEST(RefinementCriteria, LevelsetNarrowBandsScoreForTheFinestLevel) {
   EXPECT_EQ(scores(3), 0.0);
 }
 
-TEST(RefinementCriteria, AHotPatchRefinesWithEveryPatchThatTouchesIt) {
+// A hot patch refines with the patches that touch it: all of them with the default buffer of
+// one patch; with Refinement/buffer_cells, only those its hot cells come within the buffer
+// of. Roots of 8 x 8 cells; the hot cells are placed by hand and the refining neighbours
+// follow from the distances, counted in cells (all on level 0 here, which never coarsens).
+TEST(RefinementCriteria, AHotPatchRefinesWithTheNeighboursItsBufferReaches) {
   MeshSpec spec = testing_helpers::unit_box(2, 4, 8);
   spec.max_level = 2;
   Mesh mesh(spec, BoundaryConditions(), 0, 1);
@@ -123,12 +141,32 @@ TEST(RefinementCriteria, AHotPatchRefinesWithEveryPatchThatTouchesIt) {
   std::vector<double> scores(mesh.num_local(), 0.0);
   scores[hot] = 2.0;  // one rank: local index = gid
   RefinementSpec r;
-  const std::vector<int> flags = refinement_flags(mesh, scores, r);
-  for (int g = 0; g < mesh.tree().size(); ++g) {
-    const auto& loc = mesh.tree().leaf(g);
-    const bool touches = loc.lx[0] <= 2 && loc.lx[1] <= 2;  // roots (0..2, 0..2) touch (1, 1)
-    EXPECT_EQ(flags[g], touches ? 1 : 0) << loc.lx[0] << "," << loc.lx[1];  // level 0 never coarsens
-  }
+  r.buffer_cells = 2;
+  auto refined = [&](std::array<int, 6> cells) {
+    std::vector<int> hot_cells(6 * mesh.num_local(), 0);
+    for (int b = 0; b < 6; ++b) hot_cells[6 * hot + b] = cells[b];
+    const std::vector<int> flags = refinement_flags(mesh, scores, r, hot_cells);
+    std::set<std::pair<long, long>> out;
+    for (int g = 0; g < mesh.tree().size(); ++g)
+      if (flags[g] == 1) out.insert({mesh.tree().leaf(g).lx[0], mesh.tree().leaf(g).lx[1]});
+    return out;
+  };
+  using Set = std::set<std::pair<long, long>>;
+  // One hot cell in the last column, middle row: 0 cells from the +x face, 3 from -y, 4 from
+  // +y: only the +x neighbour is within 2 cells.
+  EXPECT_EQ(refined({7, 7, 3, 3, 0, 0}), (Set{{1, 1}, {2, 1}}));
+  // One cell 1 from the +x face and 1 from the +y face: the +x, +y and (+1, +1) neighbours.
+  EXPECT_EQ(refined({6, 6, 6, 6, 0, 0}), (Set{{1, 1}, {2, 1}, {1, 2}, {2, 2}}));
+  // Exactly 2 cells from the -x face (columns 0 and 1 are free) is outside a buffer of 2 ...
+  EXPECT_EQ(refined({2, 5, 2, 5, 0, 0}), (Set{{1, 1}}));
+  // ... and inside a buffer of 3, which then reaches every face and corner (each 2 cells off).
+  r.buffer_cells = 3;
+  EXPECT_EQ(refined({2, 5, 2, 5, 0, 0}), (Set{{1, 1}, {0, 1}, {1, 0}, {0, 0}, {2, 1}, {1, 2}, {2, 2}, {0, 2}, {2, 0}}));
+  r.buffer_cells = 2;
+  EXPECT_EQ(refined({1, 6, 3, 3, 0, 0}), (Set{{1, 1}, {0, 1}, {2, 1}}));
+  // buffer_cells 0: every touching patch, roots (0..2, 0..2), whatever the hot cells.
+  r.buffer_cells = 0;
+  EXPECT_EQ(refined({7, 7, 3, 3, 0, 0}), (Set{{0, 0}, {1, 0}, {2, 0}, {0, 1}, {1, 1}, {2, 1}, {0, 2}, {1, 2}, {2, 2}}));
 }
 
 TEST(RefinementCriteria, TheStaticBoxRefinesWhatItTouches) {

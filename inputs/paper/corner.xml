@@ -12,7 +12,7 @@
      cohesion (SPEC §4's default; no Interfaces list): it debonds wherever it is pulled, and
      surfaces that meet again become a contact. history.csv's debonded_length and the
      `debonded` field show where.
-     Run: ./build/openmp/pbxshock inputs/paper/corner.xml   (docs/running.md) -->
+     Run: ./build/openmp/pbxshock inputs/paper/corner.xml   (README.md; outputs: docs/output.md) -->
 <ParameterList name="pbxshock">
   <ParameterList name="Time">
     <Parameter name="end_time" type="double" value="15e-9"/>

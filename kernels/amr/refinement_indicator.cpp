@@ -6,8 +6,20 @@
 namespace pbxshock {
 
 RealView1 refinement_scores(const PatchShape& s, const Pack5& state, const Pack5& fields, const RefinementCriteria& c) {
+  return refinement_scores_and_hot_cells(s, state, fields, c).score;
+}
+
+RefinementScores refinement_scores_and_hot_cells(const PatchShape& s, const Pack5& state, const Pack5& fields,
+                                                 const RefinementCriteria& c) {
   const int np = int(fields.extent(0));
   RealView1 scores("refinement_scores", np);  // zero-initialized
+  IntView2 hot("refinement_hot_cells", np, 6);
+  const int none = 1 << 30;  // no hot cell yet: lower bounds at +none, upper at -1
+  par_for_1d("refinement_hot_cells_init", long(np) * 6, KOKKOS_LAMBDA(long n) {
+    hot(int(n / 6), int(n % 6)) = n % 2 == 0 ? none : -1;
+  });
+  const int begin[3] = {s.begin(0), s.begin(1), s.begin(2)};
+  const int b0 = begin[0], b1 = begin[1], b2 = begin[2];
   const int dim = s.dim;
   const int end[3] = {s.end(0), s.end(1), s.end(2)};
   const int end0 = end[0], end1 = end[1], end2 = end[2];
@@ -39,8 +51,15 @@ RealView1 refinement_scores(const PatchShape& s, const Pack5& state, const Pack5
     }
     // Most cells of a patch score below its maximum: reading first spares their atomics.
     if (score > scores(p)) Kokkos::atomic_fetch_max(&scores(p), score);
+    if (score > 1) {
+      const int at[3] = {i - b0, j - b1, k - b2};
+      for (int d = 0; d < 3; ++d) {
+        if (at[d] < hot(p, 2 * d)) Kokkos::atomic_fetch_min(&hot(p, 2 * d), at[d]);
+        if (at[d] > hot(p, 2 * d + 1)) Kokkos::atomic_fetch_max(&hot(p, 2 * d + 1), at[d]);
+      }
+    }
   });
-  return scores;
+  return RefinementScores{scores, hot};
 }
 
 }  // namespace pbxshock

@@ -33,4 +33,15 @@ struct RefinementCriteria {
 RealView1 refinement_scores(const PatchShape& shape, const Pack5& state, const Pack5& fields,
                             const RefinementCriteria& criteria);
 
+// The same scores, and where in each patch the hot cells (a score above 1) lie: hot_cells(p,
+// 2d) and hot_cells(p, 2d + 1) are the first and last interior index, from 0, of a hot cell
+// along axis d (lower > upper when the patch has none). The regrid's buffer measures from
+// them (mesh/refinement_flags.hpp).
+struct RefinementScores {
+  RealView1 score;
+  IntView2 hot_cells;  // (patch, 6)
+};
+RefinementScores refinement_scores_and_hot_cells(const PatchShape& shape, const Pack5& state, const Pack5& fields,
+                                                 const RefinementCriteria& criteria);
+
 }  // namespace pbxshock

@@ -23,7 +23,12 @@ ListSpec refinement_parameters() {
             "refined (0: off). Unlike the density, the pressure is compared inside patches only.", 0)
       .real("temperature", 0, "K", "Temperature above which a patch is refined (hotspots, reaction fronts; 0: off).", 0)
       .real("coarsen_fraction", 0.25, "", "A patch may be coarsened when every criterion is below this fraction of "
-            "its threshold (hysteresis between refining and coarsening).", 0, 1, true, true);
+            "its threshold (hysteresis between refining and coarsening).", 0, 1, true, true)
+      .integer("buffer_cells", 0, "Buffer around the cells above a threshold, in cells of their patch's level: a "
+               "patch touching a refined one refines with it only if such a cell lies within buffer_cells of it. 0: "
+               "every patch that touches it (a buffer of one whole patch). A front crosses at most cfl cells per "
+               "step, so buffer_cells must be at least Time/cfl x regrid_every. The static box always keeps a "
+               "buffer of one patch.", 0, 1000000);
   const char* axes[3] = {"x", "y", "z"};
   for (int d = 0; d < 3; ++d) {
     const std::string a = axes[d];
@@ -34,13 +39,19 @@ ListSpec refinement_parameters() {
   return s;
 }
 
-RefinementSpec read_refinement(const Teuchos::ParameterList& p, const MeshSpec& mesh, bool interfaces_refine) {
+RefinementSpec read_refinement(const Teuchos::ParameterList& p, const MeshSpec& mesh, bool interfaces_refine,
+                               double cfl) {
   RefinementSpec r;
   r.regrid_every = p.get<int>("regrid_every");
   r.density_jump = p.get<double>("density_jump");
   r.pressure_jump = p.get<double>("pressure_jump");
   r.temperature = p.get<double>("temperature");
   r.coarsen_fraction = p.get<double>("coarsen_fraction");
+  r.buffer_cells = p.get<int>("buffer_cells");
+  if (r.buffer_cells > 0 && double(r.buffer_cells) < cfl * double(r.regrid_every))
+    throw InputError("Refinement/buffer_cells: " + std::to_string(r.buffer_cells) + " cells is less than a front " +
+                     "may cross between two regrids (Time/cfl " + number_text(cfl) + " x regrid_every " +
+                     std::to_string(r.regrid_every) + "); raise it or regrid more often");
   const char* axes[3] = {"x", "y", "z"};
   bool any_box = false, whole_box = true;
   for (int d = 0; d < 3; ++d) {

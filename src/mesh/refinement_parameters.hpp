@@ -17,6 +17,7 @@ struct RefinementSpec {
   double pressure_jump = 0;     // Pa (0: off)
   double temperature = 0;       // K (0: off)
   double coarsen_fraction = 0.25;  // a patch is released below this fraction of every threshold
+  int buffer_cells = 0;         // buffer around hot cells, in cells (0: one whole patch)
   bool has_box = false;         // a static region kept on the finest level
   std::array<double, 3> box_lo{0, 0, 0}, box_hi{0, 0, 0};  // m
 };
@@ -24,7 +25,9 @@ struct RefinementSpec {
 ListSpec refinement_parameters();
 // Validates the criteria against the mesh (at least one criterion or the box when the mesh
 // may refine, unless interfaces_refine: a Materials deck, whose levelset bands always refine;
-// the box inside the domain).
-RefinementSpec read_refinement(const Teuchos::ParameterList& p, const MeshSpec& mesh, bool interfaces_refine = false);
+// the box inside the domain) and a buffer in cells against how far a front moves between
+// regrids (cfl cells per step, at most).
+RefinementSpec read_refinement(const Teuchos::ParameterList& p, const MeshSpec& mesh, bool interfaces_refine = false,
+                               double cfl = 0);
 
 }  // namespace pbxshock

@@ -81,6 +81,31 @@ std::string memory_problem(const RunConfig& c, int nranks, int ranks_on_node, do
          byte_text(have.bytes) + " available (" + have.source + "); use fewer cells or more nodes";
 }
 
+std::string regrid_memory_problem(long step, long patches_now, long patches_next, double node_growth, int ranks_on_node,
+                                  const AvailableMemory& have) {
+  if (node_growth <= have.bytes) return "";
+  const std::string regrid = step < 0 ? "refining the initial mesh" : "the regrid at step " + std::to_string(step);
+  return "Refinement: " + regrid + " would take the mesh from " +
+         std::to_string(patches_now) + " to " + std::to_string(patches_next) + " patches and need " +
+         byte_text(node_growth) + " more memory on this node" +
+         (ranks_on_node > 1 ? " for its " + std::to_string(ranks_on_node) + " ranks" : std::string()) +
+         " but it has " + byte_text(have.bytes) + " available (" + have.source +
+         "); raise the Refinement thresholds, lower Mesh/max_level, or run on more nodes";
+}
+
+double sum_over_node(double mine, int* ranks_on_node, int* node_rank) {
+  int rank;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm node;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
+  MPI_Comm_rank(node, node_rank);
+  MPI_Comm_size(node, ranks_on_node);
+  double sum = 0;
+  MPI_Allreduce(&mine, &sum, 1, MPI_DOUBLE, MPI_SUM, node);
+  MPI_Comm_free(&node);
+  return sum;
+}
+
 std::string resolve_restart(const std::string& from) {
   namespace fs = std::filesystem;
   if (from.empty()) return "";
@@ -109,14 +134,8 @@ std::string preflight_checks(const RunConfig& c) {
   const long patches = long(mesh_patches(c.mesh));
   const double mine =
       estimate_run_memory(c, nranks, double(patches_of_rank(patches, nranks, rank))).per_rank();
-  MPI_Comm node;
-  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
   int node_rank, node_size;
-  MPI_Comm_rank(node, &node_rank);
-  MPI_Comm_size(node, &node_size);
-  double node_bytes = 0;
-  MPI_Allreduce(&mine, &node_bytes, 1, MPI_DOUBLE, MPI_SUM, node);
-  MPI_Comm_free(&node);
+  const double node_bytes = sum_over_node(mine, &node_size, &node_rank);
   const std::string memory = node_rank == 0 ? memory_problem(c, nranks, node_size, node_bytes, available_memory()) : "";
   if (const std::string p = first_rank_text(memory); !p.empty()) throw InputError(p);
 

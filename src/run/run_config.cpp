@@ -59,7 +59,7 @@ RunConfig read_run_config(const Teuchos::ParameterList& user, Teuchos::Parameter
   c.scheme = read_numerics(p.sublist("Numerics"));
   c.mesh = read_mesh(p.sublist("Mesh"));
   const bool several = p.sublist("Materials").numParams() > 0;
-  c.refinement = read_refinement(p.sublist("Refinement"), c.mesh, several);
+  c.refinement = read_refinement(p.sublist("Refinement"), c.mesh, several, c.time.cfl);
   c.boundaries = read_boundaries(p.sublist("Boundary"), c.mesh.dim);
   c.geometry = read_geometry(p.sublist("Geometry"));
   if (several) {

@@ -144,10 +144,15 @@ std::vector<int> Simulation::regrid_flags() {  // every patch's, by gid
   if (c.density_var >= 0) c.density_var = in.density_var;
   c.levelsets = in.levelsets;
   c.interface_band = in.interface_band;
-  const RealView1 scores = refinement_scores(mesh_->shape(), in.density, model_->output_field_pack(), c);
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), scores);
+  const RefinementScores scores =
+      refinement_scores_and_hot_cells(mesh_->shape(), in.density, model_->output_field_pack(), c);
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), scores.score);
   std::vector<double> local(h.data(), h.data() + h.extent(0));
-  return refinement_flags(*mesh_, local, r);
+  auto hc = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), scores.hot_cells);
+  std::vector<int> hot_cells(hc.extent(0) * 6);
+  for (std::size_t p = 0; p < hc.extent(0); ++p)
+    for (int b = 0; b < 6; ++b) hot_cells[6 * p + b] = hc(p, b);
+  return refinement_flags(*mesh_, local, r, hot_cells);
 }
 
 bool Simulation::regrid_mesh(bool carry_state) {
@@ -167,6 +172,17 @@ bool Simulation::regrid_mesh(bool carry_state) {
   // With the tree unchanged, the patches move only when the current partition has drifted
   // from its share by more than the tolerance: a balanced mesh keeps its solver and views.
   if (!changes && !load_drifted(balanced, costs)) return false;
+  // A regrid that would not fit in memory stops the run here, with the state of this step
+  // kept in a checkpoint, rather than ending in the kernel's OOM killer mid-regrid.
+  if (const std::string memory = regrid_memory_text(balanced, trial.size(), carry_state); !memory.empty()) {
+    std::string where;
+    if (carry_state) {
+      write_checkpoint_now(numbered("checkpoint", clock_.step, ".h5"));
+      where = "; the state of step " + std::to_string(clock_.step) + " is in " +
+              path(numbered("checkpoint", clock_.step, ".h5"));
+    }
+    throw CollectiveRunError(memory + where);
+  }
   last_patch_costs_ = costs;
   std::vector<int> flags;
   for (int g : mesh_->local_gids()) flags.push_back(all_flags[g]);
@@ -183,6 +199,37 @@ bool Simulation::regrid_mesh(bool carry_state) {
   if (carry_state) model_->adopt_regridded_state(state, clock_.step);
   if (probes_) probes_->relocate(*mesh_);
   return true;
+}
+
+std::string Simulation::regrid_memory_text(const std::vector<int>& partition, int new_patches, bool running) const {
+  // The old solver is dropped before the new one is built, but the carried state (a copy of
+  // every conserved pack, on the new mesh) lives through both: the growth is the new
+  // estimate, plus that copy, less what this rank holds now.
+  const int r = mpi_rank();
+  const double now = estimate_run_memory(config_, mpi_size(), double(mesh_->num_local())).per_rank();
+  const MemoryEstimate next = estimate_run_memory(config_, mpi_size(), double(partition[r + 1] - partition[r]));
+  double carried = 0;
+  const std::string state = "conserved state";
+  for (const MemoryItem& item : next.items)
+    if (item.what.size() >= state.size() && item.what.compare(item.what.size() - state.size(), state.size(), state) == 0)
+      carried += item.bytes;
+  int ranks_on_node = 1, node_rank = 0;
+  const double growth = sum_over_node(next.per_rank() + carried - now, &ranks_on_node, &node_rank);
+  const double held = sum_over_node(now, &ranks_on_node, &node_rank);
+  std::string text;
+  if (node_rank == 0) {
+    // What the node has left now; a PBX_MEMORY_LIMIT caps the run's whole use, so what the run
+    // already holds counts against it.
+    AvailableMemory have = available_memory();
+    const double cap = memory_cap();
+    if (cap > 0 && cap - held < have.bytes) {
+      have.bytes = std::max(0.0, cap - held);
+      have.source = "PBX_MEMORY_LIMIT less the " + byte_text(held) + " the run holds";
+    }
+    text = regrid_memory_problem(running ? clock_.step : -1, mesh_->tree().size(), new_patches, growth, ranks_on_node,
+                                 have);
+  }
+  return first_rank_text(text);
 }
 
 void Simulation::refine_initial_mesh() {

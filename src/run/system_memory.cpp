@@ -1,10 +1,12 @@
 // /proc/meminfo and the cgroup files (v2: memory.max - memory.current; v1: limit_in_bytes -
-// usage_in_bytes), each consulted only when present; sysconf when /proc is not mounted.
+// usage_in_bytes), each consulted only when present; sysconf when /proc is not mounted; and
+// the environment's PBX_MEMORY_LIMIT (bytes) when it is lower.
 #include "run/system_memory.hpp"
 
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 
 namespace pbxshock {
@@ -89,7 +91,22 @@ AvailableMemory available_memory() {
       a.bytes = left;
       a.source = "what this job's memory cgroup has left";
     }
+  const double cap = memory_cap();
+  if (cap > 0 && cap < a.bytes) {
+    a.bytes = cap;
+    a.source = "PBX_MEMORY_LIMIT";
+  }
   return a;
+}
+
+double memory_cap() {
+  // Set by the user to leave room for other work on a shared node; the tests use it to reach
+  // the memory checks on a small machine. Ignored unless a positive number.
+  const char* text = std::getenv("PBX_MEMORY_LIMIT");
+  if (!text) return -1;
+  char* end = nullptr;
+  const double bytes = std::strtod(text, &end);
+  return end != text && bytes > 0 ? bytes : -1;
 }
 
 }  // namespace pbxshock
