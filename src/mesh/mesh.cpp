@@ -36,10 +36,13 @@ ReplicatedForest root_forest(const MeshSpec& spec, const BoundaryConditions& bc)
   return ReplicatedForest(spec.dim, root_patches(spec), {bc.periodic(0), bc.periodic(1), bc.periodic(2)}, spec.max_level);
 }
 
+double Mesh::finest_spacing(int d) const {
+  return (spec_.hi[d] - spec_.lo[d]) / (double(spec_.cells[d]) * double(1L << tree_.max_level()));
+}
+
 double Mesh::finest_spacing() const {
   double h = 1e300;
-  for (int d = 0; d < spec_.dim; ++d)
-    h = std::min(h, (spec_.hi[d] - spec_.lo[d]) / (double(spec_.cells[d]) * double(1L << tree_.max_level())));
+  for (int d = 0; d < spec_.dim; ++d) h = std::min(h, finest_spacing(d));
   return h;
 }
 

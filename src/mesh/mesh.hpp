@@ -92,6 +92,8 @@ class Mesh {
   // spacing of a uniform mesh; on a refined one, that of the finest level, where the
   // interfaces lie (solver/ghost_fluid_solver.hpp).
   double finest_spacing() const;
+  // The finest level's cell size along direction d (a piston face may be refined to it).
+  double finest_spacing(int d) const;
   // Host-side geometry of local patch lp.
   const PatchGeometry& geometry(int lp) const { return geometry_[lp]; }
   RealView2 dx() const { return dx_; }              // (local patch, dir) on the device

@@ -68,16 +68,12 @@ GhostFluidSolver::GhostFluidSolver(Mesh& mesh, const std::vector<GhostFluidMater
   // One spacing: the ghost band and probes are measured in it, and a band of 3.5 of the smaller
   // spacing would leave ENO3 stencils along a coarser direction reading far states. On a
   // refined mesh it is the finest level's: every interface lies there (check_interface_levels).
-  double h = 1e300, h_max = 0;
-  for (int d = 0; d < s.dim; ++d) {
-    const double spacing = (mesh.spec().hi[d] - mesh.spec().lo[d]) / double(mesh.spec().cells[d]);
-    h = std::min(h, spacing);
-    h_max = std::max(h_max, spacing);
-  }
+  const double h = mesh.finest_spacing();
+  double h_max = 0;
+  for (int d = 0; d < s.dim; ++d) h_max = std::max(h_max, mesh.finest_spacing(d));
   if (h_max > h * (1 + 1e-12))
     throw std::invalid_argument("GhostFluidSolver: cells must be square (cubes in 3D): spacings from " +
                                 std::to_string(h) + " to " + std::to_string(h_max) + " m");
-  h = mesh.finest_spacing();
   spacing_ = h;
   band_.depth = (eno3_ghosts + 0.5) * h;
   band_.probe_distance = 1.5 * h;

@@ -77,9 +77,7 @@ double HydroSolver::piston_inflow_rate(const std::array<double, 6>& density, con
     double rate = 0;
     for (int e = 0; e < s.dim; ++e) {
       // The finest level's spacing: a piston face may be refined to it (a uniform mesh: the root's).
-      const double spacing = (mesh_.spec().hi[e] - mesh_.spec().lo[e]) /
-                             (double(mesh_.spec().cells[e]) * double(1L << mesh_.tree().max_level()));
-      rate += ((e == d ? up : 0.0) + std::sqrt(std::max(w.c2, 0.0))) / spacing;
+      rate += ((e == d ? up : 0.0) + std::sqrt(std::max(w.c2, 0.0))) / mesh_.finest_spacing(e);
     }
     fastest = std::max(fastest, rate);
   }
