@@ -96,6 +96,23 @@ add_test(NAME plots.three_phase_run COMMAND bash -c
   "out=$(/usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/plot_run.py ${CMAKE_CURRENT_BINARY_DIR}/cross_three_phase_reference --maps pressure,speed,schlieren) || exit 1; echo \"$out\"; n=0; for f in $out; do [ -s \"$f\" ] && n=$((n+1)); done; [ $n -eq 7 ]")
 set_tests_properties(plots.three_phase_run PROPERTIES FIXTURES_REQUIRED cross_three_phase_reference TIMEOUT 120
                      ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+# The three-phase deck refined everywhere to level 1 (a static box over the whole domain)
+# against the same deck uniform at level 1's spacing: every field bit for bit after 40 steps
+# (scripts/compare_fields.py, both resampled onto the finest grid). It carries what the
+# gas-only RefinedGhostFluid.RefinedEverywhereGivesTheUniformFineRunBitForBit does not:
+# strength, Maxwell stresses, Tarver, bond state and void on a refined mesh. About 5 s; not
+# under ASan (CI time; the cross.three_phase_refined_* runs take the same paths there).
+if(NOT PBX_SANITIZE)
+  set(PBX_TP_DECK ${CMAKE_CURRENT_BINARY_DIR}/cross_three_phase_reference.xml)
+  set(PBX_TP_OUT ${CMAKE_CURRENT_BINARY_DIR}/test_output/three_phase_everywhere)
+  add_test(NAME cross.three_phase_refined_everywhere_equals_uniform COMMAND bash -c
+    "$<TARGET_FILE:pbxshock> ${PBX_TP_DECK} -s Mesh/cells_x=128 -s Mesh/cells_y=96 -s Output/directory=${PBX_TP_OUT}_uniform && \
+     $<TARGET_FILE:pbxshock> ${PBX_TP_DECK} -s Mesh/max_level=1 -s Refinement/box_x_min=0 -s Refinement/box_x_max=64e-6 \
+       -s Refinement/box_y_min=0 -s Refinement/box_y_max=48e-6 -s Output/directory=${PBX_TP_OUT}_refined && \
+     /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/compare_fields.py ${PBX_TP_OUT}_uniform/fields_000001.h5 ${PBX_TP_OUT}_refined/fields_000001.h5")
+  set_tests_properties(cross.three_phase_refined_everywhere_equals_uniform PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "${PBX_TEST_ENV};PYTHONDONTWRITEBYTECODE=1")
+endif()
 # scripts/pbx_fields.py's resampling of refined dumps onto the finest grid, cell by cell
 # against the patches it read (scripts/check_pbx_fields.py): a single gas on levels 1 and 2,
 # and three phases (per-material fields, NaN outside their material) on levels 0 and 1.
