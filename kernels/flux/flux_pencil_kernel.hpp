@@ -16,6 +16,7 @@
 #include "flux/llf_eno3_face.hpp"
 #include "flux/material_flux.hpp"
 #include "flux/positivity_limiter.hpp"
+#include "flux/species_flux.hpp"
 #include "flux/transported_variables.hpp"
 #include "flux/split_flux_divergence.hpp"
 #include "recon/characteristic.hpp"
@@ -56,6 +57,8 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
   constexpr int nvmax = NVMAX;
   const TransportedVariables tv = transported_variables(mat.vars);
   const int ntransported = tv.count;
+  // The species come last in the window (transported_variables.hpp); -1 without chemistry.
+  const int species_first = mat.vars.has_species() ? tv.count - tarver_species : -1;
   constexpr int width = 6;  // cells n-3..n+2 feed the face n-1/2
   constexpr int LD = lane_dir(DIR);
   // Cells ahead to prefetch: along x a line holds 8 cells, so 8; across rows, 4 rows.
@@ -306,6 +309,23 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
             for (int v = 0; v < nv; ++v) face[v][l] = fc[v];
           }
       }
+      // After the positivity limiter, which may have changed the mass flux: the species
+      // fluxes follow the mass flux that is applied (species_flux.hpp). A fluid's window (5
+      // variables) has no room for species.
+      if constexpr (NVMAX > cons::count)
+        for (int l = 0; l < LANES && species_first >= 0; ++l) {
+          const Real mass = face[cons::density][l];
+          Real y[tarver_species], sum = 0;
+          for (int s = 0; s < tarver_species; ++s) {
+            const int v = species_first + s;
+            Real cell_y[4];  // cells n-2 .. n+1: window slots 1 .. 4
+            for (int c = 0; c < 4; ++c) cell_y[c] = q[slot[c + 1]][v][l] / q[slot[c + 1]][cons::density][l];
+            y[s] = upwind_face_fraction(cell_y[0], cell_y[1], cell_y[2], cell_y[3], mass >= 0);
+            sum += y[s];
+          }
+          const Real scale = sum > 0 ? mass / sum : Real(0);
+          for (int s = 0; s < tarver_species; ++s) face[species_first + s][l] = y[s] * scale;
+        }
       for (int v = 0; v < nv; ++v) {
         if (n > first) {
           // Pointer arithmetic as in the loads: per-lane index arithmetic cost a fifth of

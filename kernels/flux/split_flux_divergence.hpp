@@ -14,7 +14,8 @@ struct SchemeParams {
   // (flux/positivity_limiter.hpp).
   bool positivity_limiter = true;
   // Reconstruct rho, rho u, E in the characteristic fields of each face's mean state
-  // (recon/characteristic.hpp); stresses and species stay component-wise.
+  // (recon/characteristic.hpp); stresses stay component-wise. Species fluxes follow the
+  // mass flux in both (flux/species_flux.hpp).
   bool characteristic = false;
 };
 

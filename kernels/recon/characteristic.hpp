@@ -1,7 +1,8 @@
 // Eigenvectors of the hydrodynamic flux Jacobian for a general (Mie-Grueneisen) EOS, for
 // characteristic-wise reconstruction (Harten, Engquist, Osher & Chakravarthy, JCP 71 (1987)
 // §6; Shu, NASA/CR-97-206253 §4.2). Only the five hydrodynamic variables rho, rho u, E are
-// projected; branch stresses and species stay component-wise (issue 11).
+// projected; branch stresses stay component-wise (issue 11), and the species fluxes follow
+// the mass flux (flux/species_flux.hpp).
 //
 // For p = p(rho, rho e) with Grueneisen Gamma = (1/rho) dp/de|rho and bulk sound speed c, the
 // Jacobian dF_n/dU along the unit normal n has eigenvalues u_n - c, u_n (three times), u_n + c.

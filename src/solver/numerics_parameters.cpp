@@ -18,7 +18,8 @@ ListSpec numerics_parameters() {
   s.choice("reconstruction", "component", {"component", "characteristic"},
            "Variables ENO3 reconstructs: 'component' works on the conserved variables one by one; 'characteristic' "
            "projects rho, rho u, E on the eigenvectors of each face's mean state (general EOS) and leaves stresses "
-           "and species component-wise. Measured comparison in docs/verification.md.");
+           "component-wise. Either way the species fluxes are the mass flux times upwind mass fractions "
+           "(docs/numerics.md). Measured comparison in docs/verification.md.");
   return s;
 }
 
