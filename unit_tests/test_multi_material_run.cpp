@@ -7,6 +7,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -248,6 +249,45 @@ TEST(MultiMaterialRun, ShippedCornerDeckRunsOnACoarseMesh) {
   if (rank() == 0) {
     const auto rows = testing_helpers::csv_rows(test_output_path("corner_coarse/probe_centreline.csv"));
     EXPECT_GT(rows.size(), 60u);
+  }
+}
+
+TEST(MultiMaterialRun, ShippedRefinedCornerDeckKeepsTheInterfacesOnTheFinestLevel) {
+  // inputs/paper/corner_refined.xml as shipped but on 3 levels (finest 1.25 um) and to 1 ns:
+  // it reads, refines the HMX-Estane interface and the notch to level 2, leaves the crystal's
+  // depths coarser, and runs with its probe.
+  auto deck = testing_helpers::shipped_deck("inputs/paper/corner_refined.xml");
+  const pbxshock::ListSpec schema = pbxshock::deck_schema();
+  for (const std::string s : {"Mesh/max_level=2", "Time/end_time=1e-9", "Output/plots=false", "Output/field_interval=0",
+                              "Output/checkpoint_every=0", "Probes/centreline/points=48"})
+    pbxshock::apply_override(deck, schema, s);
+  deck.sublist("Output").set("directory", test_output_path("corner_refined_coarse"));
+  std::ostringstream log;
+  auto sim = testing_helpers::run_deck_list(deck, log);
+  EXPECT_EQ(sim->clock().time, 1e-9);
+  // The level of the patch holding a point (-1: on another rank).
+  auto level_at = [&](double x, double y) {
+    const pbxshock::Mesh& mesh = sim->mesh();
+    for (int p = 0; p < mesh.num_local(); ++p) {
+      const auto& g = mesh.geometry(p);
+      if (x >= g.x0[0] && x < g.x0[0] + mesh.shape().n[0] * g.dx[0] && y >= g.x0[1] &&
+          y < g.x0[1] + mesh.shape().n[1] * g.dx[1])
+        return mesh.tree().leaf(mesh.local_gids()[p]).level;
+    }
+    return -1;
+  };
+  // On the flat interface (y = 80 um) and on the notch's faces (45 degrees from the apex at
+  // (100, 50) um): level 2. Deep in the crystal, which the shock has not reached, 40 um from
+  // the notch: coarser.
+  for (const auto& point : {std::array<double, 2>{20e-6, 80e-6}, {180e-6, 79e-6}, {85e-6, 65e-6}, {100e-6, 51e-6}}) {
+    const int level = level_at(point[0], point[1]);
+    if (level >= 0) EXPECT_EQ(level, 2) << point[0] << ", " << point[1];
+  }
+  const int deep = level_at(20e-6, 10e-6);
+  if (deep >= 0) EXPECT_LT(deep, 2);
+  if (rank() == 0) {
+    const auto rows = testing_helpers::csv_rows(test_output_path("corner_refined_coarse/probe_centreline.csv"));
+    EXPECT_GT(rows.size(), 48u);
   }
 }
 
