@@ -55,9 +55,11 @@ print(f"patch sizes {'match' if sizes_ok else 'DIFFER'} ({len(extents)} patches)
 ok = cells == leaf_cells and set(ranges) == set(fields) and sizes_ok
 print(f"ParaView read {cells} cells, fields {sorted(ranges)}")
 for name, v in fields.items():
+    # Per-material fields are NaN outside their material; ParaView's range skips NaN.
     got = ranges.get(name, (np.nan, np.nan))
-    match = np.allclose(got, (v.min(), v.max()), rtol=1e-12, atol=0)
+    lo, hi = np.nanmin(v), np.nanmax(v)
+    match = np.allclose(got, (lo, hi), rtol=1e-12, atol=0)
     ok = ok and match
-    print(f"  {name:26s} ParaView [{got[0]:.10g}, {got[1]:.10g}]  HDF5 [{v.min():.10g}, {v.max():.10g}]  {'ok' if match else 'DIFFER'}")
+    print(f"  {name:26s} ParaView [{got[0]:.10g}, {got[1]:.10g}]  HDF5 [{lo:.10g}, {hi:.10g}]  {'ok' if match else 'DIFFER'}")
 print("MATCH" if ok else "DIFFER")
 sys.exit(0 if ok else 1)
