@@ -226,19 +226,31 @@ TEST(MultiMaterialRun, RestartContinuesBitForBit) {
   EXPECT_EQ(differ, 0) << "values differing after restart, of " << again.size();
 }
 
-TEST(MultiMaterialRun, ShippedCornerDeckRunsOnACoarseMesh) {
-  // inputs/paper/corner.xml as shipped but 5 times coarser (2 um cells) and to 1 ns: it reads,
-  // sets HMX below and Estane above with the notch in the binder, and runs with its probe.
-  auto deck = testing_helpers::shipped_deck("inputs/paper/corner.xml");
+namespace {
+// A shipped deck with `overrides`, to 1 ns without plots, field dumps or checkpoints, writing
+// under test output `out`; the run must reach 1 ns.
+std::unique_ptr<pbxshock::Simulation> run_shipped_deck(const std::string& path, const std::string& out,
+                                                       const std::vector<std::string>& overrides) {
+  auto deck = testing_helpers::shipped_deck(path);
   const pbxshock::ListSpec schema = pbxshock::deck_schema();
-  for (const std::string s : {"Mesh/cells_x=100", "Mesh/cells_y=60", "Mesh/patch_cells_x=10", "Mesh/patch_cells_y=10",
-                              "Time/end_time=1e-9", "Output/plots=false", "Output/field_interval=0",
-                              "Output/checkpoint_every=0", "Probes/centreline/points=60"})
-    pbxshock::apply_override(deck, schema, s);
-  deck.sublist("Output").set("directory", test_output_path("corner_coarse"));
+  std::vector<std::string> all = {"Time/end_time=1e-9", "Output/plots=false", "Output/field_interval=0",
+                                  "Output/checkpoint_every=0"};
+  all.insert(all.end(), overrides.begin(), overrides.end());
+  for (const std::string& s : all) pbxshock::apply_override(deck, schema, s);
+  deck.sublist("Output").set("directory", test_output_path(out));
   std::ostringstream log;
   auto sim = testing_helpers::run_deck_list(deck, log);
   EXPECT_EQ(sim->clock().time, 1e-9);
+  return sim;
+}
+}  // namespace
+
+TEST(MultiMaterialRun, ShippedCornerDeckRunsOnACoarseMesh) {
+  // inputs/paper/corner.xml as shipped but 5 times coarser (2 um cells) and to 1 ns: it reads,
+  // sets HMX below and Estane above with the notch in the binder, and runs with its probe.
+  auto sim = run_shipped_deck("inputs/paper/corner.xml", "corner_coarse",
+                              {"Mesh/cells_x=100", "Mesh/cells_y=60", "Mesh/patch_cells_x=10", "Mesh/patch_cells_y=10",
+                               "Probes/centreline/points=60"});
   // Centres of 2 um cells: crystal below the notch, binder above, binder inside the notch.
   const struct { double x, y, material; } cells[] = {{101e-6, 21e-6, 1}, {101e-6, 101e-6, 2}, {101e-6, 61e-6, 2},
                                                      {81e-6, 61e-6, 1}};
@@ -256,15 +268,8 @@ TEST(MultiMaterialRun, ShippedRefinedCornerDeckKeepsTheInterfacesOnTheFinestLeve
   // inputs/paper/corner_refined.xml as shipped but on 3 levels (finest 1.25 um) and to 1 ns:
   // it reads, refines the HMX-Estane interface and the notch to level 2, leaves the crystal's
   // depths coarser, and runs with its probe.
-  auto deck = testing_helpers::shipped_deck("inputs/paper/corner_refined.xml");
-  const pbxshock::ListSpec schema = pbxshock::deck_schema();
-  for (const std::string s : {"Mesh/max_level=2", "Time/end_time=1e-9", "Output/plots=false", "Output/field_interval=0",
-                              "Output/checkpoint_every=0", "Probes/centreline/points=48"})
-    pbxshock::apply_override(deck, schema, s);
-  deck.sublist("Output").set("directory", test_output_path("corner_refined_coarse"));
-  std::ostringstream log;
-  auto sim = testing_helpers::run_deck_list(deck, log);
-  EXPECT_EQ(sim->clock().time, 1e-9);
+  auto sim = run_shipped_deck("inputs/paper/corner_refined.xml", "corner_refined_coarse",
+                              {"Mesh/max_level=2", "Probes/centreline/points=48"});
   // The level of the patch holding a point (-1: on another rank).
   auto level_at = [&](double x, double y) {
     const pbxshock::Mesh& mesh = sim->mesh();
