@@ -93,15 +93,15 @@ std::string regrid_memory_problem(long step, long patches_now, long patches_next
          "); raise the Refinement thresholds, lower Mesh/max_level, or run on more nodes";
 }
 
-double sum_over_node(double mine, int* ranks_on_node, int* node_rank) {
+std::vector<double> sum_over_node(const std::vector<double>& mine, int* ranks_on_node, int* node_rank) {
   int rank;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm node;
   MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
   MPI_Comm_rank(node, node_rank);
   MPI_Comm_size(node, ranks_on_node);
-  double sum = 0;
-  MPI_Allreduce(&mine, &sum, 1, MPI_DOUBLE, MPI_SUM, node);
+  std::vector<double> sum(mine.size(), 0.0);
+  MPI_Allreduce(mine.data(), sum.data(), int(mine.size()), MPI_DOUBLE, MPI_SUM, node);
   MPI_Comm_free(&node);
   return sum;
 }
@@ -135,7 +135,7 @@ std::string preflight_checks(const RunConfig& c) {
   const double mine =
       estimate_run_memory(c, nranks, double(patches_of_rank(patches, nranks, rank))).per_rank();
   int node_rank, node_size;
-  const double node_bytes = sum_over_node(mine, &node_size, &node_rank);
+  const double node_bytes = sum_over_node({mine}, &node_size, &node_rank)[0];
   const std::string memory = node_rank == 0 ? memory_problem(c, nranks, node_size, node_bytes, available_memory()) : "";
   if (const std::string p = first_rank_text(memory); !p.empty()) throw InputError(p);
 

@@ -9,6 +9,7 @@
 // Simulation's constructor calls it first, so every way of running a deck gets the checks.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "run/run_config.hpp"
 #include "run/system_memory.hpp"
@@ -29,9 +30,9 @@ std::string memory_problem(const RunConfig& config, int nranks, int ranks_on_nod
 // refinement, before the first step).
 std::string regrid_memory_problem(long step, long patches_now, long patches_next, double node_growth, int ranks_on_node,
                                   const AvailableMemory& have);
-// Collective: `mine` summed over the ranks of this rank's node; their number and this rank's
-// place among them (0 for one rank per node) in the out-parameters.
-double sum_over_node(double mine, int* ranks_on_node, int* node_rank);
+// Collective: each of `mine` summed over the ranks of this rank's node (one reduction); their
+// number and this rank's place among them (0 for one rank per node) in the out-parameters.
+std::vector<double> sum_over_node(const std::vector<double>& mine, int* ranks_on_node, int* node_rank);
 // The checkpoint Output/restart_from stands for, or throws InputError (rank-local).
 std::string resolve_restart(const std::string& restart_from);
 

@@ -177,9 +177,9 @@ bool Simulation::regrid_mesh(bool carry_state) {
   if (const std::string memory = regrid_memory_text(balanced, trial.size(), carry_state); !memory.empty()) {
     std::string where;
     if (carry_state) {
-      write_checkpoint_now(numbered("checkpoint", clock_.step, ".h5"));
-      where = "; the state of step " + std::to_string(clock_.step) + " is in " +
-              path(numbered("checkpoint", clock_.step, ".h5"));
+      const std::string checkpoint = numbered("checkpoint", clock_.step, ".h5");
+      write_checkpoint_now(checkpoint);
+      where = "; the state of step " + std::to_string(clock_.step) + " is in " + path(checkpoint);
     }
     throw CollectiveRunError(memory + where);
   }
@@ -214,8 +214,8 @@ std::string Simulation::regrid_memory_text(const std::vector<int>& partition, in
     if (item.what.size() >= state.size() && item.what.compare(item.what.size() - state.size(), state.size(), state) == 0)
       carried += item.bytes;
   int ranks_on_node = 1, node_rank = 0;
-  const double growth = sum_over_node(next.per_rank() + carried - now, &ranks_on_node, &node_rank);
-  const double held = sum_over_node(now, &ranks_on_node, &node_rank);
+  const std::vector<double> node = sum_over_node({next.per_rank() + carried - now, now}, &ranks_on_node, &node_rank);
+  const double growth = node[0], held = node[1];
   std::string text;
   if (node_rank == 0) {
     // What the node has left now; a PBX_MEMORY_LIMIT caps the run's whole use, so what the run
