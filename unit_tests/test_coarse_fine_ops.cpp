@@ -2,7 +2,8 @@
 // (kernels/amr/coarse_fine_ops.hpp): restriction of prolongation is the identity, central
 // prolongation reproduces a linear field exactly and, with its cross terms, the cell averages
 // of a quadratic one; limited prolongation creates no new extrema and equals central where
-// the field is monotone. References are exact: the cell average of a linear field is its
+// the field is monotone; a state's density and partial densities, prolonged with one limiter
+// factor, keep every child's mass fractions summing to 1. References are exact: the cell average of a linear field is its
 // value at the cell centre, and that of a quadratic adds (c_xx + c_yy + c_zz) h^2 / 12 for a
 // cube of side h (the mean of (x - x_c)^2 over the cell; the mixed terms average to zero).
 #include <gtest/gtest.h>
@@ -166,6 +167,58 @@ TEST(CoarseFineOps, LimitedProlongationCreatesNoNewExtrema) {
   g(1, 1, 0) = 2.0;
   g(0, 1, 0) = 1.0, g(2, 1, 0) = 1.5, g(1, 0, 0) = 0.5, g(1, 2, 0) = 1.9;
   for (double kid : children(g, 1, 1, 0, ProlongationSlope::limited)) EXPECT_EQ(kid, 2.0);
+}
+
+TEST(CoarseFineOps, TiedSpeciesKeepEveryChildsMassFractionsSummingToOne) {
+  // A state of 5 hydro variables and 4 partial densities rho Y_i on a random coarse grid:
+  // rho in [1, 3], Y_i random, scaled to sum to 1 in every coarse cell. prolong_state ties
+  // rho and the rho Y_i to one limiter factor, so every child's rho Y_i sum to its rho, to
+  // round-off (bound 1e-14 relative: a few operations on values of order 1). Without the tie
+  // (each variable limited alone, as before) the same field breaks the sum by far more, and
+  // every variable stays within its own stencil's range with the tie too.
+  const int nv = 9, species0 = 5;
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> density(1.0, 3.0), fraction(0.0, 1.0), other(-2.0, 2.0);
+  for (int dim : {1, 2, 3}) {
+    std::vector<Grid> var(nv, Grid(dim, 5));
+    for (std::size_t c = 0; c < var[0].v.size(); ++c) {
+      const double rho = density(rng);
+      double y[4], sum = 0;
+      for (double& f : y) sum += f = fraction(rng) * fraction(rng);  // products: many near 0
+      var[0].v[c] = rho;
+      for (int v = 1; v < species0; ++v) var[v].v[c] = other(rng);
+      for (int s = 0; s < 4; ++s) var[species0 + s].v[c] = rho * y[s] / sum;
+    }
+    double tied_worst = 0, untied_worst = 0;
+    for (int k = 0; k < (dim >= 3 ? 5 : 1); ++k)
+      for (int j = 0; j < (dim >= 2 ? 5 : 1); ++j)
+        for (int i = 0; i < 5; ++i) {
+          auto at = [&](int v, int ox, int oy, int oz) { return var[v](i + ox, j + oy, k + oz); };
+          for (int c = 0; c < (1 << dim); ++c) {
+            for (int tie : {species0, -1}) {
+              double kid[nv];
+              prolong_state(at, dim, nv, tie, c & 1, (c >> 1) & 1, (c >> 2) & 1, ProlongationSlope::limited,
+                            [&](int v, double value) { kid[v] = value; });
+              double sum = 0;
+              for (int s = 0; s < 4; ++s) sum += kid[species0 + s];
+              double& worst = tie < 0 ? untied_worst : tied_worst;
+              worst = std::max(worst, std::abs(sum / kid[0] - 1.0));
+              for (int v = 0; v < nv; ++v) {
+                double lo = var[v](i, j, k), hi = lo;
+                for (int d = 0; d < dim; ++d)
+                  for (int sgn : {-1, 1}) {
+                    const double x = var[v](i + sgn * (d == 0), j + sgn * (d == 1), k + sgn * (d == 2));
+                    lo = std::min(lo, x), hi = std::max(hi, x);
+                  }
+                EXPECT_GE(kid[v], lo - 1e-15) << "dim " << dim << " var " << v;
+                EXPECT_LE(kid[v], hi + 1e-15) << "dim " << dim << " var " << v;
+              }
+            }
+          }
+        }
+    EXPECT_LT(tied_worst, 1e-14) << "dim " << dim;
+    EXPECT_GT(untied_worst, 1e-3) << "dim " << dim;
+  }
 }
 
 TEST(CoarseFineOps, RunInsideAKernel) {

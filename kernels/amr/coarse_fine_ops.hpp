@@ -15,6 +15,11 @@
 //   left each child second-order accurate, with an error alternating in sign from child to
 //   child, and the isentropic vortex crossing into a finer region converged at order 1.2
 //   (docs/refinement.md).
+// - a state with species (prolong_state): the density and every partial density rho Y_i
+//   share one factor, the smallest of theirs. The central departures are linear in the
+//   coarse values, so the children's rho Y_i then sum to the child's rho whenever the coarse
+//   cells' do; a factor of each variable's own let the mass fractions of a child drift from
+//   summing to 1 (0.99975 to 1.00042 on the refined corner deck, perf/RESULTS.md).
 // Both read their inputs through an accessor `at(ox, oy, oz)`, the value of the coarse (or
 // fine) cell at that offset, so the same code serves any view layout, on host and device.
 // Prolongation asks for the cell, its face neighbours and its diagonal neighbours in each
@@ -30,60 +35,79 @@ namespace pbxshock {
 // would turn into fractions.
 enum class ProlongationSlope { limited, central, bit_flags };
 
+// What prolongation reads of one variable around a coarse cell: the cell, the sums of its
+// one-sided differences along each axis, the cross term of each plane of two axes, and the
+// range of the cell and its face neighbours. DIM a template parameter, so that the loops over
+// axes, planes and children unroll (a runtime dim made the ghost prolongation pass 1.6 times
+// dearer): the functions below dispatch.
+template <int DIM>
+struct ProlongationStencil {
+  Real centre, slope_sum[3] = {0, 0, 0}, cross[3] = {0, 0, 0};
+  Real lo, hi;
+
+  template <class CoarseAt>
+  KOKKOS_INLINE_FUNCTION explicit ProlongationStencil(const CoarseAt& at) : centre(at(0, 0, 0)), lo(centre), hi(centre) {
+    for (int d = 0; d < DIM; ++d) {
+      const int e[3] = {d == 0, d == 1, d == 2};
+      const Real down = at(-e[0], -e[1], -e[2]), up = at(e[0], e[1], e[2]);
+      slope_sum[d] = (centre - down) + (up - centre);  // as the one-sided differences' sum
+      lo = down < lo ? down : lo;
+      lo = up < lo ? up : lo;
+      hi = down > hi ? down : hi;
+      hi = up > hi ? up : hi;
+    }
+    // Cross term of the plane of axes d1 < d2 (index d1 + d2 - 1): the mixed central
+    // difference (u(+,+) - u(+,-) - u(-,+) + u(-,-)) / 4.
+    for (int d1 = 0; d1 < DIM; ++d1)
+      for (int d2 = d1 + 1; d2 < DIM; ++d2) {
+        int pp[3] = {0, 0, 0}, pm[3] = {0, 0, 0};
+        pp[d1] = pp[d2] = pm[d1] = 1;
+        pm[d2] = -1;
+        cross[d1 + d2 - 1] = Real(0.25) * (at(pp[0], pp[1], pp[2]) - at(pm[0], pm[1], pm[2]) -
+                                           at(-pm[0], -pm[1], -pm[2]) + at(-pp[0], -pp[1], -pp[2]));
+      }
+  }
+
+  // The central child (bx, by, bz) (each 0 or 1).
+  KOKKOS_INLINE_FUNCTION Real central_child(int bx, int by, int bz) const {
+    const int b[3] = {bx, by, bz};
+    Real value = centre;
+    for (int d = 0; d < DIM; ++d) value += (b[d] ? Real(0.125) : Real(-0.125)) * slope_sum[d];
+    for (int d1 = 0; d1 < DIM; ++d1)
+      for (int d2 = d1 + 1; d2 < DIM; ++d2) value += (b[d1] == b[d2] ? Real(0.0625) : Real(-0.0625)) * cross[d1 + d2 - 1];
+    return value;
+  }
+
+  // The largest factor in [0, 1] of the central children's departures from the cell that
+  // keeps every child within [lo, hi] (Barth & Jespersen, AIAA 89-0366): the same for every
+  // child, so they still average back to the cell.
+  KOKKOS_INLINE_FUNCTION Real limiter_factor() const {
+    Real theta = 1;
+    for (int c = 0; c < (1 << DIM); ++c) {
+      const Real departure = central_child(c & 1, (c >> 1) & 1, (c >> 2) & 1) - centre;
+      // Plain comparisons, not math::fmin/fmax: their NaN handling made the pass 1.7 times dearer.
+      const Real bound = departure > 0 && centre + departure > hi   ? (hi - centre) / departure
+                         : departure < 0 && centre + departure < lo ? (lo - centre) / departure
+                                                                    : Real(1);
+      theta = bound < theta ? bound : theta;
+    }
+    return theta;
+  }
+
+  KOKKOS_INLINE_FUNCTION Real limited_child(int bx, int by, int bz, Real theta) const {
+    return centre + theta * (central_child(bx, by, bz) - centre);
+  }
+};
+
 // The value of child (cx, cy, cz) (each 0 or 1; 0 on axes beyond dim) of the coarse cell
 // at(0, 0, 0), from that cell, its face neighbours at(+-1, 0, 0), ... and, for the cross
 // terms, its diagonal neighbours at(+-1, +-1, 0), ...
-// DIM a template parameter, so that the loops over axes, planes and children unroll (a
-// runtime dim made the ghost prolongation pass 1.6 times dearer): prolonged_value dispatches.
 template <int DIM, class CoarseAt>
 KOKKOS_INLINE_FUNCTION Real prolonged_value_in(const CoarseAt& at, int cx, int cy, int cz, ProlongationSlope slope) {
-  constexpr int dim = DIM;
-  const Real centre = at(0, 0, 0);
-  if (slope == ProlongationSlope::bit_flags) return centre;
-  Real below[3] = {0, 0, 0}, above[3] = {0, 0, 0}, cross[3] = {0, 0, 0};
-  Real lo = centre, hi = centre;  // the range of the cell and its face neighbours
-  for (int d = 0; d < dim; ++d) {
-    const int e[3] = {d == 0, d == 1, d == 2};
-    const Real down = at(-e[0], -e[1], -e[2]), up = at(e[0], e[1], e[2]);
-    below[d] = centre - down;
-    above[d] = up - centre;
-    lo = down < lo ? down : lo;
-    lo = up < lo ? up : lo;
-    hi = down > hi ? down : hi;
-    hi = up > hi ? up : hi;
-  }
-  // Cross term of the plane of axes d1 < d2 (index d1 + d2 - 1): the mixed central
-  // difference (u(+,+) - u(+,-) - u(-,+) + u(-,-)) / 4.
-  for (int d1 = 0; d1 < dim; ++d1)
-    for (int d2 = d1 + 1; d2 < dim; ++d2) {
-      int pp[3] = {0, 0, 0}, pm[3] = {0, 0, 0};
-      pp[d1] = pp[d2] = pm[d1] = 1;
-      pm[d2] = -1;
-      cross[d1 + d2 - 1] = Real(0.25) * (at(pp[0], pp[1], pp[2]) - at(pm[0], pm[1], pm[2]) -
-                                         at(-pm[0], -pm[1], -pm[2]) + at(-pp[0], -pp[1], -pp[2]));
-    }
-  auto central_child = [&](int bx, int by, int bz) {
-    const int b[3] = {bx, by, bz};
-    Real value = centre;
-    for (int d = 0; d < dim; ++d) value += (b[d] ? Real(0.125) : Real(-0.125)) * (below[d] + above[d]);
-    for (int d1 = 0; d1 < dim; ++d1)
-      for (int d2 = d1 + 1; d2 < dim; ++d2) value += (b[d1] == b[d2] ? Real(0.0625) : Real(-0.0625)) * cross[d1 + d2 - 1];
-    return value;
-  };
-  if (slope == ProlongationSlope::central) return central_child(cx, cy, cz);
-  // Limited: the central children's departures from the cell scaled by one factor, the
-  // largest that keeps every child within [lo, hi] (Barth & Jespersen, AIAA 89-0366): the
-  // same for every child, so they still average back to the cell.
-  Real theta = 1;
-  for (int c = 0; c < (1 << dim); ++c) {
-    const Real departure = central_child(c & 1, (c >> 1) & 1, (c >> 2) & 1) - centre;
-    // Plain comparisons, not math::fmin/fmax: their NaN handling made the pass 1.7 times dearer.
-    const Real bound = departure > 0 && centre + departure > hi   ? (hi - centre) / departure
-                       : departure < 0 && centre + departure < lo ? (lo - centre) / departure
-                                                                  : Real(1);
-    theta = bound < theta ? bound : theta;
-  }
-  return centre + theta * (central_child(cx, cy, cz) - centre);
+  if (slope == ProlongationSlope::bit_flags) return at(0, 0, 0);
+  const ProlongationStencil<DIM> s(at);
+  if (slope == ProlongationSlope::central) return s.central_child(cx, cy, cz);
+  return s.limited_child(cx, cy, cz, s.limiter_factor());
 }
 
 template <class CoarseAt>
@@ -92,6 +116,39 @@ KOKKOS_INLINE_FUNCTION Real prolonged_value(const CoarseAt& at, int dim, int cx,
   if (dim == 1) return prolonged_value_in<1>(at, cx, cy, cz, slope);
   if (dim == 2) return prolonged_value_in<2>(at, cx, cy, cz, slope);
   return prolonged_value_in<3>(at, cx, cy, cz, slope);
+}
+
+// Every variable of child (cx, cy, cz) of a pack with nv variables: at(v, ox, oy, oz) reads
+// variable v of the coarse cell at that offset, store(v, value) writes the child's. With
+// species0 >= 0 and the limited slope, the density (variable 0) and the partial densities
+// (variables species0 to nv - 1) share the smallest of their limiter factors (see the file
+// comment); every other variable, and every other slope, is prolonged as prolonged_value.
+template <int DIM, class VarAt, class Store>
+KOKKOS_INLINE_FUNCTION void prolong_state_in(const VarAt& at, int nv, int species0, int cx, int cy, int cz,
+                                             ProlongationSlope slope, const Store& store) {
+  const bool tied = species0 > 0 && slope == ProlongationSlope::limited;
+  auto is_tied = [&](int v) { return tied && (v == 0 || v >= species0); };
+  Real tied_theta = 1;
+  if (tied)
+    for (int v = 0; v < nv; ++v) {
+      if (!is_tied(v)) continue;
+      const ProlongationStencil<DIM> s([&](int ox, int oy, int oz) { return at(v, ox, oy, oz); });
+      const Real theta = s.limiter_factor();
+      tied_theta = theta < tied_theta ? theta : tied_theta;
+    }
+  for (int v = 0; v < nv; ++v) {
+    auto of_v = [&](int ox, int oy, int oz) { return at(v, ox, oy, oz); };
+    if (is_tied(v)) store(v, ProlongationStencil<DIM>(of_v).limited_child(cx, cy, cz, tied_theta));
+    else store(v, prolonged_value_in<DIM>(of_v, cx, cy, cz, slope));
+  }
+}
+
+template <class VarAt, class Store>
+KOKKOS_INLINE_FUNCTION void prolong_state(const VarAt& at, int dim, int nv, int species0, int cx, int cy, int cz,
+                                          ProlongationSlope slope, const Store& store) {
+  if (dim == 1) prolong_state_in<1>(at, nv, species0, cx, cy, cz, slope, store);
+  else if (dim == 2) prolong_state_in<2>(at, nv, species0, cx, cy, cz, slope, store);
+  else prolong_state_in<3>(at, nv, species0, cx, cy, cz, slope, store);
 }
 
 // The mean of the 2^dim fine cells at(i, j, k), i, j, k in {0, 1} (0 beyond dim).

@@ -127,6 +127,7 @@ void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& layout, c
   const IntView2 p = map.prolongations;
   const long stencil_prolongations = map.stencil_prolongations;
   const ProlongationSlope slope = state_ops ? ProlongationSlope::limited : ProlongationSlope::central;
+  const int species0 = state_ops ? vars.species0 : -1;  // rho and rho Y_i share one limiter factor
   par_for_1d("prolong_ghosts", nprolong, KOKKOS_LAMBDA(const long n) {
     const int patch = p(n, prolong_col::dst_patch);
     if (!every_patch) {
@@ -141,25 +142,24 @@ void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& layout, c
     slot[prolong_col::parent] = long(p(n, prolong_col::parent)) * nv;
     for (int c = prolong_col::below; c < prolong_col::below + 2 * dim; ++c) slot[c] = long(p(n, c)) * nv;
     for (int c = prolong_col::diagonal; c < prolong_col::diagonal + 2 * dim * (dim - 1); ++c) slot[c] = long(p(n, c)) * nv;
-    for (int v = 0; v < nv; ++v) {
-      // The coarse value at offset (ox, oy, oz) from the parent: only the parent, its face
-      // neighbours and its diagonal neighbours in a plane of two axes are asked for.
-      auto at = [&](int ox, int oy, int oz) {
-        const int o[3] = {ox, oy, oz};
-        int column = prolong_col::parent, first = -1;
-        for (int d = 0; d < 3; ++d) {
-          if (o[d] == 0) continue;
-          if (first < 0) {
-            column = o[d] < 0 ? prolong_col::below_slot(d) : prolong_col::above_slot(d);
-            first = d;
-          } else {
-            column = prolong_col::diagonal_slot(prolong_col::plane_of(first, d), o[first] > 0, o[d] > 0);
-          }
+    // Variable v of the coarse cell at offset (ox, oy, oz) from the parent: only the parent,
+    // its face neighbours and its diagonal neighbours in a plane of two axes are asked for.
+    auto at = [&](int v, int ox, int oy, int oz) {
+      const int o[3] = {ox, oy, oz};
+      int column = prolong_col::parent, first = -1;
+      for (int d = 0; d < 3; ++d) {
+        if (o[d] == 0) continue;
+        if (first < 0) {
+          column = o[d] < 0 ? prolong_col::below_slot(d) : prolong_col::above_slot(d);
+          first = d;
+        } else {
+          column = prolong_col::diagonal_slot(prolong_col::plane_of(first, d), o[first] > 0, o[d] > 0);
         }
-        return coarse[slot[column] + v];
-      };
-      q[v * ncell] = prolonged_value(at, dim, child & 1, (child >> 1) & 1, (child >> 2) & 1, slope);
-    }
+      }
+      return coarse[slot[column] + v];
+    };
+    prolong_state(at, dim, nv, species0, child & 1, (child >> 1) & 1, (child >> 2) & 1, slope,
+                  [&](int v, Real value) { q[v * ncell] = value; });
     if (state_ops) apply_boundary_ops(q, ncell, p(n, prolong_col::ops), nv, vars, side_velocity, side_inflow);
   });
 }

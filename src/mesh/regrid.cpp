@@ -83,7 +83,7 @@ Real restricted_bits(const FineAt& at, int dim) {
 
 // New patch `np` (leaf loc) of `out` from old data `in` on the old mesh (its ghosts filled).
 void build_leaf(const Mesh& old_mesh, const HostPack& in, const LogicalLocation& loc, const LeafSource& src,
-                ProlongationSlope slope, HostPack& out, int np) {
+                ProlongationSlope slope, int species0, HostPack& out, int np) {
   const PatchShape& s = old_mesh.shape();
   const int first_old = old_mesh.partition()[old_mesh.rank()];
   const int nv = int(in.extent(1));
@@ -112,10 +112,9 @@ void build_leaf(const Mesh& old_mesh, const HostPack& in, const LogicalLocation&
             pc[d] = int((fine >> 1) - parent.lx[d] * s.n[d]) + s.ng[d];
             child[d] = int(fine & 1);
           }
-          for (int v = 0; v < nv; ++v) {
-            auto at = [&](int ox, int oy, int oz) { return in(q, v, pc[2] + oz, pc[1] + oy, pc[0] + ox); };
-            out(np, v, ok, oj, oi) = prolonged_value(at, s.dim, child[0], child[1], child[2], slope);
-          }
+          auto at = [&](int v, int ox, int oy, int oz) { return in(q, v, pc[2] + oz, pc[1] + oy, pc[0] + ox); };
+          prolong_state(at, s.dim, nv, species0, child[0], child[1], child[2], slope,
+                        [&](int v, Real value) { out(np, v, ok, oj, oi) = value; });
           continue;
         }
         // Coarsened: the mean of the 2^dim children, all in one old child patch (n is even).
@@ -163,7 +162,7 @@ RegridResult regrid(Mesh& mesh, const std::vector<int>& flags, const std::vector
     HostPack out = Kokkos::create_mirror_view(next);
     for (int np = 0; np < fresh.num_local(); ++np) {
       const int gid = fresh.local_gids()[np];
-      build_leaf(mesh, in, fresh.tree().leaf(gid), sources[gid], p.slope, out, np);
+      build_leaf(mesh, in, fresh.tree().leaf(gid), sources[gid], p.slope, p.species0, out, np);
     }
     Kokkos::deep_copy(next, out);
     *p.pack = next;

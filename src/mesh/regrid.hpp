@@ -20,6 +20,7 @@ namespace pbxshock {
 struct RegridPack {
   Pack5* pack;              // (local patch, var, k, j, i) over the mesh's local patches; replaced
   ProlongationSlope slope;  // limited for a state, central for a levelset
+  int species0 = -1;        // a state's first rho Y_i: rho and rho Y_i share a limiter factor
 };
 
 struct RegridResult {
