@@ -5,7 +5,8 @@
 //   regrids and steps (on 2 ranks in mpi2.physics_tests);
 // - refining every patch and coarsening them all back gives the state back to round-off
 //   (restriction of prolongation is the identity), also when the refined mesh's rank
-//   boundaries cut families in two (the regrid then first moves them onto one rank).
+//   boundaries cut families in two (the regrid then first moves them onto one rank);
+// - refined children of a state with species keep their mass fractions summing to 1.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -162,6 +163,54 @@ TEST(Regrid, RefiningEverythingAndCoarseningBackIsTheIdentity) {
   // Values of order 1 to 10: the mean of four prolonged children differs from the parent by a
   // few ulps.
   EXPECT_LT(worst, 1e-14 * 10);
+}
+
+TEST(Regrid, RefinedChildrenOfAReactingStateKeepTheirMassFractionsSummingToOne) {
+  // A state with 4 species (VarLayout::species0 = 5) whose mass fractions sum to 1 in every
+  // cell, random otherwise; every patch refined. With species0 passed (as the runs do), each
+  // child's rho Y_i sum to its rho within 1e-14 relative (a few operations on values of order
+  // 1: coarse_fine_ops.hpp ties their limiter factors). Without it, the same state's children
+  // break the sum by more than 1e-4: the tie, not the data, keeps it.
+  const VarLayout layout = make_layout(2, 0, true);
+  ASSERT_EQ(layout.species0, 5);
+  auto worst_after_refining = [&](int species0) {
+    auto mesh = std::make_unique<Mesh>(unit_box(2, 4, 8), periodic_everywhere(), world_rank(), world_size(), layout,
+                                       ReplicatedForest(2, {4, 4, 1}, {true, true, true}, 2));
+    const PatchShape& s = mesh->shape();
+    Pack5 u("reacting", mesh->num_local(), layout.nvar, s.total(2), s.total(1), s.total(0));
+    auto h = Kokkos::create_mirror_view(u);
+    for (int lp = 0; lp < mesh->num_local(); ++lp) {
+      std::mt19937 rng(1000 + mesh->local_gids()[lp]);  // per patch: the same on any rank count
+      std::uniform_real_distribution<double> density(1.0, 3.0), fraction(0.0, 1.0), other(-1.0, 1.0);
+      for (int j = s.begin(1); j < s.end(1); ++j)
+        for (int i = s.begin(0); i < s.end(0); ++i) {
+          const double rho = density(rng);
+          double y[4], sum = 0;
+          for (double& f : y) sum += f = fraction(rng) * fraction(rng);
+          h(lp, 0, 0, j, i) = rho;
+          for (int v = 1; v < layout.species0; ++v) h(lp, v, 0, j, i) = other(rng);
+          for (int k = 0; k < 4; ++k) h(lp, layout.species0 + k, 0, j, i) = rho * y[k] / sum;
+        }
+    }
+    Kokkos::deep_copy(u, h);
+    RegridResult up = regrid(*mesh, std::vector<int>(mesh->num_local(), 1), {RegridPack{&u, ProlongationSlope::limited, species0}});
+    EXPECT_EQ(up.refined, 4 * 16);
+    auto fine = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
+    const PatchShape& f = up.mesh->shape();
+    double worst = 0;
+    for (int lp = 0; lp < up.mesh->num_local(); ++lp)
+      for (int j = f.begin(1); j < f.end(1); ++j)
+        for (int i = f.begin(0); i < f.end(0); ++i) {
+          double sum = 0;
+          for (int k = 0; k < 4; ++k) sum += fine(lp, layout.species0 + k, 0, j, i);
+          worst = std::max(worst, std::fabs(sum / fine(lp, 0, 0, j, i) - 1.0));
+        }
+    double global = 0;
+    MPI_Allreduce(&worst, &global, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    return global;
+  };
+  EXPECT_LT(worst_after_refining(layout.species0), 1e-14);
+  EXPECT_GT(worst_after_refining(-1), 1e-4);
 }
 
 TEST(Regrid, BitFlagsAreCopiedToChildrenAndOredIntoParents) {
