@@ -7,10 +7,11 @@
      regrids every 5 steps). 0.4 um, the uniform deck's spacing, does not tile into 4 levels
      of even patches of at least 12 cells (500 = 4 x 125).
      Against the same deck uniform at 0.625 um (perf/RESULTS.md, "Consistent species
-     fluxes"; 2 cores): 1.83 times fewer cell-updates, 145 s against 152 s, but the peak
-     temperature at 15 ns 5.9 % lower and F(15 ns) 5.7 times the uniform run's. Use it for the
-     waves and the interfaces; do not take its F(t) or its hotspot temperatures for the
-     uniform run's until that difference is understood (docs/refinement.md, "Not built yet").
+     fluxes" and "Tied species in the prolongation"; 2 cores): 1.82 times fewer cell-updates,
+     146 s against 152 s; F(15 ns) 2.6 times the uniform run's (the uniform run at CFL 0.45
+     gives 2.9 times: F this early in ignition is that sensitive), the hottest HMX cell 1.4 %
+     hotter, but the binder's peak temperature 7 % lower, not understood yet
+     (docs/refinement.md, "Not built yet"). Take its F(t) as an order of magnitude.
      Run: ./build/openmp/pbxshock inputs/paper/corner_refined.xml   (README.md; outputs:
      docs/output.md; multi-level dumps: docs/refinement.md) -->
 <ParameterList name="pbxshock">
