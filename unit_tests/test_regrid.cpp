@@ -6,7 +6,8 @@
 // - refining every patch and coarsening them all back gives the state back to round-off
 //   (restriction of prolongation is the identity), also when the refined mesh's rank
 //   boundaries cut families in two (the regrid then first moves them onto one rank);
-// - refined children of a state with species keep their mass fractions summing to 1.
+// - refined children of a state with species keep their mass fractions summing to 1, and
+//   those beside a wall see the wall flip their own material's shear stresses.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -167,13 +168,14 @@ TEST(Regrid, RefiningEverythingAndCoarseningBackIsTheIdentity) {
 
 TEST(Regrid, RefinedChildrenOfAReactingStateKeepTheirMassFractionsSummingToOne) {
   // A state with 4 species (VarLayout::species0 = 5) whose mass fractions sum to 1 in every
-  // cell, random otherwise; every patch refined. With species0 passed (as the runs do), each
+  // cell, random otherwise; every patch refined. With its layout passed (as the runs do), each
   // child's rho Y_i sum to its rho within 1e-14 relative (a few operations on values of order
-  // 1: coarse_fine_ops.hpp ties their limiter factors). Without it, the same state's children
+  // 1: coarse_fine_ops.hpp ties their limiter factors). Without the species in the layout, the
+  // same state's children
   // break the sum by more than 1e-4: the tie, not the data, keeps it.
   const VarLayout layout = make_layout(2, 0, true);
   ASSERT_EQ(layout.species0, 5);
-  auto worst_after_refining = [&](int species0) {
+  auto worst_after_refining = [&](const VarLayout& given) {
     auto mesh = std::make_unique<Mesh>(unit_box(2, 4, 8), periodic_everywhere(), world_rank(), world_size(), layout,
                                        ReplicatedForest(2, {4, 4, 1}, {true, true, true}, 2));
     const PatchShape& s = mesh->shape();
@@ -193,7 +195,7 @@ TEST(Regrid, RefinedChildrenOfAReactingStateKeepTheirMassFractionsSummingToOne) 
         }
     }
     Kokkos::deep_copy(u, h);
-    RegridResult up = regrid(*mesh, std::vector<int>(mesh->num_local(), 1), {RegridPack{&u, ProlongationSlope::limited, species0}});
+    RegridResult up = regrid(*mesh, std::vector<int>(mesh->num_local(), 1), {RegridPack{&u, ProlongationSlope::limited, given}});
     EXPECT_EQ(up.refined, 4 * 16);
     auto fine = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
     const PatchShape& f = up.mesh->shape();
@@ -209,8 +211,70 @@ TEST(Regrid, RefinedChildrenOfAReactingStateKeepTheirMassFractionsSummingToOne) 
     MPI_Allreduce(&worst, &global, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
     return global;
   };
-  EXPECT_LT(worst_after_refining(layout.species0), 1e-14);
-  EXPECT_GT(worst_after_refining(-1), 1e-4);
+  VarLayout untied = layout;
+  untied.species0 = -1;
+  EXPECT_LT(worst_after_refining(layout), 1e-14);
+  EXPECT_GT(worst_after_refining(untied), 1e-4);
+}
+
+TEST(Regrid, ChildrenBesideAReflectingWallSeeTheWallFlipTheirMaterialsShear) {
+  // A solid (one stress branch: 9 variables) on a mesh whose halo layout is a wider material's
+  // (two branches: 13), as in a multi-material run, with a reflecting wall at x = 0. Its shear
+  // stress rho S_xy = b x is odd about the wall, so with the wall's flip the ghost cells
+  // continue the line, and the children of the wall cells (central slopes, not limited on a
+  // monotone line) are exactly b x_child, within 1e-14 of b. Filled in the mesh's layout
+  // instead (no RegridPack::vars: the pack's shear is not where the mesh's layout has it),
+  // the ghost mirrors S_xy unflipped, the wall cell is a local minimum and its children flat:
+  // off by b h / 4 at the wall.
+  const VarLayout solid = make_layout(2, 1, false), wider = make_layout(2, 2, false);
+  const int shear = solid.stress(0, 3);
+  const double b = 3.0;
+  BoundaryConditions bc = periodic_everywhere();
+  bc.kind[0] = bc.kind[1] = BoundaryKind::reflecting;
+  auto worst_at_the_wall = [&](const RegridPack& how, Pack5& u, std::unique_ptr<Mesh>& mesh) {
+    RegridPack p = how;
+    p.pack = &u;
+    RegridResult up = regrid(*mesh, std::vector<int>(mesh->num_local(), 1), {p});
+    auto fine = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
+    const PatchShape& f = up.mesh->shape();
+    double worst = 0;
+    for (int lp = 0; lp < up.mesh->num_local(); ++lp) {
+      const PatchGeometry& g = up.mesh->geometry(lp);
+      if (g.x0[0] != 0.0) continue;  // the patches on the wall
+      for (int j = f.begin(1); j < f.end(1); ++j)
+        for (int i = f.begin(0); i < f.begin(0) + 2; ++i) {
+          const double x = g.x0[0] + (i - f.ng[0] + 0.5) * g.dx[0];
+          worst = std::max(worst, std::fabs(fine(lp, shear, 0, j, i) - b * x) / b);
+        }
+    }
+    double global = 0;
+    MPI_Allreduce(&worst, &global, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    return global;
+  };
+  double worst[2];
+  for (int own = 0; own < 2; ++own) {
+    auto mesh = std::make_unique<Mesh>(unit_box(2, 4, 8), bc, world_rank(), world_size(), wider,
+                                       ReplicatedForest(2, {4, 4, 1}, {false, true, true}, 2));
+    const PatchShape& s = mesh->shape();
+    Pack5 u("solid", mesh->num_local(), solid.nvar, s.total(2), s.total(1), s.total(0));
+    auto h = Kokkos::create_mirror_view(u);
+    for (int lp = 0; lp < mesh->num_local(); ++lp) {
+      const PatchGeometry& g = mesh->geometry(lp);
+      for (int j = s.begin(1); j < s.end(1); ++j)
+        for (int i = s.begin(0); i < s.end(0); ++i) {
+          const double x = g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0];
+          h(lp, cons::density, 0, j, i) = 1.0;
+          h(lp, cons::energy, 0, j, i) = 2.0;
+          h(lp, shear, 0, j, i) = b * x;
+        }
+    }
+    Kokkos::deep_copy(u, h);
+    worst[own] = worst_at_the_wall(own ? RegridPack{nullptr, ProlongationSlope::limited, solid}
+                                       : RegridPack{nullptr, ProlongationSlope::limited}, u, mesh);
+  }
+  const double h_fine = 1.0 / 64;
+  EXPECT_LT(worst[1], 1e-14);
+  EXPECT_GT(worst[0], 0.2 * h_fine) << "without the pack's layout the wall cell's children should be flat";
 }
 
 TEST(Regrid, BitFlagsAreCopiedToChildrenAndOredIntoParents) {

@@ -81,6 +81,14 @@ Real restricted_bits(const FineAt& at, int dim) {
   return Real(bits);
 }
 
+// Whether a pack comes with its own layout (RegridPack::vars).
+bool own_layout(const RegridPack& p) { return p.vars.nvar == int(p.pack->extent(1)); }
+
+void fill_pack_ghosts(Mesh& mesh, const RegridPack& p) {
+  if (own_layout(p)) exchange_halos(mesh.halo(), *p.pack, p.vars);
+  else exchange_halos(mesh.halo(), *p.pack);
+}
+
 // New patch `np` (leaf loc) of `out` from old data `in` on the old mesh (its ghosts filled).
 void build_leaf(const Mesh& old_mesh, const HostPack& in, const LogicalLocation& loc, const LeafSource& src,
                 ProlongationSlope slope, int species0, HostPack& out, int np) {
@@ -149,7 +157,7 @@ RegridResult regrid(Mesh& mesh, const std::vector<int>& flags, const std::vector
   const std::vector<int> aligned = family_aligned(mesh.partition(), sources, old_size, family);
   if (aligned != mesh.partition()) redistribute_patches(mesh, aligned, pack_list);
   // The parents' ghost cells hold the slopes' neighbours at their patch edges.
-  for (const RegridPack& p : packs) exchange_halos(mesh.halo(), *p.pack);
+  for (const RegridPack& p : packs) fill_pack_ghosts(mesh, p);
 
   const std::vector<int> built = built_partition(aligned, sources);
   RegridResult result;
@@ -162,7 +170,7 @@ RegridResult regrid(Mesh& mesh, const std::vector<int>& flags, const std::vector
     HostPack out = Kokkos::create_mirror_view(next);
     for (int np = 0; np < fresh.num_local(); ++np) {
       const int gid = fresh.local_gids()[np];
-      build_leaf(mesh, in, fresh.tree().leaf(gid), sources[gid], p.slope, p.species0, out, np);
+      build_leaf(mesh, in, fresh.tree().leaf(gid), sources[gid], p.slope, own_layout(p) ? p.vars.species0 : -1, out, np);
     }
     Kokkos::deep_copy(next, out);
     *p.pack = next;
@@ -170,7 +178,7 @@ RegridResult regrid(Mesh& mesh, const std::vector<int>& flags, const std::vector
   const std::vector<int> target =
       partition.empty() ? partition_by_weight(std::vector<double>(tree.size(), 1.0), nranks) : partition;
   if (target != built) redistribute_patches(*result.mesh, target, pack_list);
-  for (const RegridPack& p : packs) exchange_halos(result.mesh->halo(), *p.pack);
+  for (const RegridPack& p : packs) fill_pack_ghosts(*result.mesh, p);
   for (const LeafSource& s : sources)
     (s.origin == LeafOrigin::kept ? result.kept : s.origin == LeafOrigin::refined ? result.refined : result.coarsened)++;
   return result;

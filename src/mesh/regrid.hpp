@@ -20,7 +20,11 @@ namespace pbxshock {
 struct RegridPack {
   Pack5* pack;              // (local patch, var, k, j, i) over the mesh's local patches; replaced
   ProlongationSlope slope;  // limited for a state, central for a levelset
-  int species0 = -1;        // a state's first rho Y_i: rho and rho Y_i share a limiter factor
+  // A state's own layout, when its variable count is the pack's: the parents' ghost cells
+  // are filled with it (a wall flips this material's shear stresses), and its rho and rho Y_i
+  // share a limiter factor. Otherwise (a levelset, the bond bits, or a pack left at the
+  // default) the mesh's halo layout fills them, as for a gas.
+  VarLayout vars = VarLayout();
 };
 
 struct RegridResult {

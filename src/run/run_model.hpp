@@ -48,7 +48,7 @@ inline int field_index_of(const std::vector<OutputField>& list, const std::strin
 struct CarriedPack {
   Pack5 pack;
   ProlongationSlope slope;
-  int species0 = -1;  // a state's first rho Y_i (VarLayout::species0), -1 without species
+  VarLayout vars = VarLayout();  // a state's own layout (mesh/regrid.hpp, RegridPack::vars)
 };
 
 // What the refinement criteria (amr/refinement_indicator.hpp) read of a run: a pack holding
