@@ -8,8 +8,8 @@
      of even patches of at least 12 cells (500 = 4 x 125).
      Against the same deck uniform at 0.625 um (perf/RESULTS.md, "Consistent species
      fluxes" and "Tied species in the prolongation"; 2 cores): 1.82 times fewer cell-updates,
-     146 s against 152 s; F(15 ns) 2.6 times the uniform run's (the uniform run at CFL 0.45
-     gives 2.9 times: F this early in ignition is that sensitive), the hottest HMX cell 1.4 %
+     141 s against 152 s; F(15 ns) 2.6 times the uniform run's (the uniform run at CFL 0.45
+     gives 2.9 times: F this early in ignition is that sensitive), the hottest HMX cell 1.5 %
      hotter, but the binder's peak temperature 7 % lower, not understood yet
      (docs/refinement.md, "Not built yet"). Take its F(t) as an order of magnitude.
      Run: ./build/openmp/pbxshock inputs/paper/corner_refined.xml   (README.md; outputs:
