@@ -356,3 +356,57 @@ TEST(CoarseFineGhosts, LevelsetsProlongUnlimitedStatesLimited) {
   if (world_rank() == 0)
     std::printf("peak %.6f: largest prolonged state %.6f, scalar %.6f\n", most[0], most[1], most[2]);
 }
+
+TEST(CoarseFineGhosts, ProlongedGhostsOfAReactingStateKeepTheirMassFractionsSummingToOne) {
+  // A state with 4 species (rho Y_i, variables 5 to 8) on the refined forest above, random
+  // in every interior cell with mass fractions summing to 1. The ghost prolongation ties rho
+  // and the rho Y_i to one limiter factor when the fill's layout names the species
+  // (coarse_fine_ops.hpp), so every prolonged ghost cell's fractions sum to 1 within 1e-14
+  // relative (a few operations on values of order 1). Filled in the same layout with the
+  // species not named, the same cells break the sum by more than 1e-4: the tie does it.
+  const VarLayout layout = make_layout(2, 0, true);
+  Mesh mesh(unit_box(2, 4, 8), BoundaryConditions(), world_rank(), world_size(), layout,
+            refined_forest(2, 4, 0.25, 0.75, 2.0, 2.0));
+  const PatchShape& s = mesh.shape();
+  const int np = mesh.num_local();
+  auto p = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh.halo().map.prolongations);
+  auto worst_prolonged = [&](const VarLayout& fill_layout) {
+    Pack5 u("reacting", np, layout.nvar, 1, s.total(1), s.total(0));
+    auto h = Kokkos::create_mirror_view(u);
+    for (int lp = 0; lp < np; ++lp) {
+      std::mt19937 rng(77 + mesh.local_gids()[lp]);  // per patch: the same on any rank count
+      std::uniform_real_distribution<double> density(1.0, 3.0), fraction(0.0, 1.0), other(-1.0, 1.0);
+      for (int j = s.begin(1); j < s.end(1); ++j)
+        for (int i = s.begin(0); i < s.end(0); ++i) {
+          const double rho = density(rng);
+          double y[4], sum = 0;
+          for (double& f : y) sum += f = fraction(rng) * fraction(rng);
+          h(lp, cons::density, 0, j, i) = rho;
+          for (int v = 1; v < layout.species0; ++v) h(lp, v, 0, j, i) = other(rng);
+          for (int k = 0; k < 4; ++k) h(lp, layout.species0 + k, 0, j, i) = rho * y[k] / sum;
+        }
+    }
+    Kokkos::deep_copy(u, h);
+    exchange_halos(mesh.halo(), u, fill_layout);
+    Kokkos::deep_copy(h, u);
+    double worst = 0;
+    long checked = 0;
+    for (long n = 0; n < long(p.extent(0)); ++n) {
+      const int lp = p(n, prolong_col::dst_patch);
+      const long cell = p(n, prolong_col::dst_cell);
+      const int i = int(cell % s.total(0)), j = int(cell / s.total(0));
+      double sum = 0;
+      for (int k = 0; k < 4; ++k) sum += h(lp, layout.species0 + k, 0, j, i);
+      worst = std::max(worst, std::fabs(sum / h(lp, cons::density, 0, j, i) - 1.0));
+      ++checked;
+    }
+    EXPECT_GT(sum_over_ranks(checked), 0);
+    double global = 0;
+    MPI_Allreduce(&worst, &global, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    return global;
+  };
+  VarLayout untied = layout;
+  untied.species0 = -1;
+  EXPECT_LT(worst_prolonged(layout), 1e-14);
+  EXPECT_GT(worst_prolonged(untied), 1e-4);
+}

@@ -175,7 +175,8 @@ TEST(CoarseFineOps, TiedSpeciesKeepEveryChildsMassFractionsSummingToOne) {
   // rho and the rho Y_i to one limiter factor, so every child's rho Y_i sum to its rho, to
   // round-off (bound 1e-14 relative: a few operations on values of order 1). Without the tie
   // (each variable limited alone, as before) the same field breaks the sum by far more, and
-  // every variable stays within its own stencil's range with the tie too.
+  // every variable stays within its own stencil's range with the tie too, and the tied
+  // children still average back to their parent.
   const int nv = 9, species0 = 5;
   std::mt19937 rng(23);
   std::uniform_real_distribution<double> density(1.0, 3.0), fraction(0.0, 1.0), other(-2.0, 2.0);
@@ -194,8 +195,10 @@ TEST(CoarseFineOps, TiedSpeciesKeepEveryChildsMassFractionsSummingToOne) {
       for (int j = 0; j < (dim >= 2 ? 5 : 1); ++j)
         for (int i = 0; i < 5; ++i) {
           auto at = [&](int v, int ox, int oy, int oz) { return var[v](i + ox, j + oy, k + oz); };
+          std::vector<double> family[nv];  // the tied children, in child-bit order
+          for (auto& f : family) f.assign(std::size_t(1) << dim, 0.0);
           for (int c = 0; c < (1 << dim); ++c) {
-            for (int tie : {species0, -1}) {
+            for (int tie : {-1, species0}) {  // the tied children last: family keeps them
               double kid[nv];
               prolong_state(at, dim, nv, tie, c & 1, (c >> 1) & 1, (c >> 2) & 1, ProlongationSlope::limited,
                             [&](int v, double value) { kid[v] = value; });
@@ -203,6 +206,7 @@ TEST(CoarseFineOps, TiedSpeciesKeepEveryChildsMassFractionsSummingToOne) {
               for (int s = 0; s < 4; ++s) sum += kid[species0 + s];
               double& worst = tie < 0 ? untied_worst : tied_worst;
               worst = std::max(worst, std::abs(sum / kid[0] - 1.0));
+              for (int v = 0; v < nv; ++v) family[v][c] = kid[v];
               for (int v = 0; v < nv; ++v) {
                 double lo = var[v](i, j, k), hi = lo;
                 for (int d = 0; d < dim; ++d)
@@ -215,6 +219,10 @@ TEST(CoarseFineOps, TiedSpeciesKeepEveryChildsMassFractionsSummingToOne) {
               }
             }
           }
+          // The tied children still average back to their parent (values of order 1 to 3: a few
+          // ulps).
+          for (int v = 0; v < nv; ++v)
+            EXPECT_NEAR(restrict_children(family[v], dim), var[v](i, j, k), 1e-14) << "dim " << dim << " var " << v;
         }
     EXPECT_LT(tied_worst, 1e-14) << "dim " << dim;
     EXPECT_GT(untied_worst, 1e-3) << "dim " << dim;

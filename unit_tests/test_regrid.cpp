@@ -222,9 +222,9 @@ TEST(Regrid, ChildrenBesideAReflectingWallSeeTheWallFlipTheirMaterialsShear) {
   // (two branches: 13), as in a multi-material run, with a reflecting wall at x = 0. Its shear
   // stress rho S_xy = b x is odd about the wall, so with the wall's flip the ghost cells
   // continue the line, and the children of the wall cells (central slopes, not limited on a
-  // monotone line) are exactly b x_child, within 1e-14 of b. Filled in the mesh's layout
-  // instead (no RegridPack::vars: the pack's shear is not where the mesh's layout has it),
-  // the ghost mirrors S_xy unflipped, the wall cell is a local minimum and its children flat:
+  // monotone line) are exactly b x_child, within 1e-14 of b. Without RegridPack::vars the
+  // fill falls back to a layout of the pack's size with no stress branches (the mesh's has
+  // 13 variables, the pack 9), so the ghost mirrors S_xy unflipped, the wall cell is a local minimum and its children flat:
   // off by b h / 4 at the wall.
   const VarLayout solid = make_layout(2, 1, false), wider = make_layout(2, 2, false);
   const int shear = solid.stress(0, 3);

@@ -120,7 +120,7 @@ KOKKOS_INLINE_FUNCTION Real prolonged_value(const CoarseAt& at, int dim, int cx,
 
 // Every variable of child (cx, cy, cz) of a pack with nv variables: at(v, ox, oy, oz) reads
 // variable v of the coarse cell at that offset, store(v, value) writes the child's. With
-// species0 >= 0 and the limited slope, the density (variable 0) and the partial densities
+// species0 > 0 (the species follow the hydro variables; -1 without) and the limited slope, the density (variable 0) and the partial densities
 // (variables species0 to nv - 1) share the smallest of their limiter factors (see the file
 // comment); every other variable, and every other slope, is prolonged as prolonged_value.
 template <int DIM, class VarAt, class Store>
