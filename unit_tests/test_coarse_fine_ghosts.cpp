@@ -24,6 +24,7 @@
 #include "mesh/pack_redistribution.hpp"
 #include "mesh/weighted_partition.hpp"
 #include "gas_box.hpp"
+#include "reacting_state.hpp"
 #include "refined_forests.hpp"
 
 using namespace pbxshock;
@@ -372,38 +373,20 @@ TEST(CoarseFineGhosts, ProlongedGhostsOfAReactingStateKeepTheirMassFractionsSumm
   auto p = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh.halo().map.prolongations);
   auto worst_prolonged = [&](const VarLayout& fill_layout) {
     Pack5 u("reacting", np, layout.nvar, 1, s.total(1), s.total(0));
-    auto h = Kokkos::create_mirror_view(u);
-    for (int lp = 0; lp < np; ++lp) {
-      std::mt19937 rng(77 + mesh.local_gids()[lp]);  // per patch: the same on any rank count
-      std::uniform_real_distribution<double> density(1.0, 3.0), fraction(0.0, 1.0), other(-1.0, 1.0);
-      for (int j = s.begin(1); j < s.end(1); ++j)
-        for (int i = s.begin(0); i < s.end(0); ++i) {
-          const double rho = density(rng);
-          double y[4], sum = 0;
-          for (double& f : y) sum += f = fraction(rng) * fraction(rng);
-          h(lp, cons::density, 0, j, i) = rho;
-          for (int v = 1; v < layout.species0; ++v) h(lp, v, 0, j, i) = other(rng);
-          for (int k = 0; k < 4; ++k) h(lp, layout.species0 + k, 0, j, i) = rho * y[k] / sum;
-        }
-    }
-    Kokkos::deep_copy(u, h);
+    testing_helpers::set_random_reacting_state(mesh, u, layout, 77);
     exchange_halos(mesh.halo(), u, fill_layout);
-    Kokkos::deep_copy(h, u);
+    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
     double worst = 0;
     long checked = 0;
     for (long n = 0; n < long(p.extent(0)); ++n) {
       const int lp = p(n, prolong_col::dst_patch);
       const long cell = p(n, prolong_col::dst_cell);
       const int i = int(cell % s.total(0)), j = int(cell / s.total(0));
-      double sum = 0;
-      for (int k = 0; k < 4; ++k) sum += h(lp, layout.species0 + k, 0, j, i);
-      worst = std::max(worst, std::fabs(sum / h(lp, cons::density, 0, j, i) - 1.0));
+      worst = std::max(worst, testing_helpers::fraction_sum_error(h, layout, lp, 0, j, i));
       ++checked;
     }
     EXPECT_GT(sum_over_ranks(checked), 0);
-    double global = 0;
-    MPI_Allreduce(&worst, &global, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-    return global;
+    return testing_helpers::max_over_ranks(worst);
   };
   VarLayout untied = layout;
   untied.species0 = -1;

@@ -20,6 +20,7 @@
 
 #include "gas_box.hpp"
 #include "mesh/regrid.hpp"
+#include "reacting_state.hpp"
 
 using namespace pbxshock;
 using namespace testing_helpers;
@@ -171,8 +172,7 @@ TEST(Regrid, RefinedChildrenOfAReactingStateKeepTheirMassFractionsSummingToOne) 
   // cell, random otherwise; every patch refined. With its layout passed (as the runs do), each
   // child's rho Y_i sum to its rho within 1e-14 relative (a few operations on values of order
   // 1: coarse_fine_ops.hpp ties their limiter factors). Without the species in the layout, the
-  // same state's children
-  // break the sum by more than 1e-4: the tie, not the data, keeps it.
+  // same state's children break the sum by more than 1e-4: the tie, not the data, keeps it.
   const VarLayout layout = make_layout(2, 0, true);
   ASSERT_EQ(layout.species0, 5);
   auto worst_after_refining = [&](const VarLayout& given) {
@@ -180,21 +180,7 @@ TEST(Regrid, RefinedChildrenOfAReactingStateKeepTheirMassFractionsSummingToOne) 
                                        ReplicatedForest(2, {4, 4, 1}, {true, true, true}, 2));
     const PatchShape& s = mesh->shape();
     Pack5 u("reacting", mesh->num_local(), layout.nvar, s.total(2), s.total(1), s.total(0));
-    auto h = Kokkos::create_mirror_view(u);
-    for (int lp = 0; lp < mesh->num_local(); ++lp) {
-      std::mt19937 rng(1000 + mesh->local_gids()[lp]);  // per patch: the same on any rank count
-      std::uniform_real_distribution<double> density(1.0, 3.0), fraction(0.0, 1.0), other(-1.0, 1.0);
-      for (int j = s.begin(1); j < s.end(1); ++j)
-        for (int i = s.begin(0); i < s.end(0); ++i) {
-          const double rho = density(rng);
-          double y[4], sum = 0;
-          for (double& f : y) sum += f = fraction(rng) * fraction(rng);
-          h(lp, 0, 0, j, i) = rho;
-          for (int v = 1; v < layout.species0; ++v) h(lp, v, 0, j, i) = other(rng);
-          for (int k = 0; k < 4; ++k) h(lp, layout.species0 + k, 0, j, i) = rho * y[k] / sum;
-        }
-    }
-    Kokkos::deep_copy(u, h);
+    set_random_reacting_state(*mesh, u, layout, 1000);
     RegridResult up = regrid(*mesh, std::vector<int>(mesh->num_local(), 1), {RegridPack{&u, ProlongationSlope::limited, given}});
     EXPECT_EQ(up.refined, 4 * 16);
     auto fine = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
@@ -202,14 +188,8 @@ TEST(Regrid, RefinedChildrenOfAReactingStateKeepTheirMassFractionsSummingToOne) 
     double worst = 0;
     for (int lp = 0; lp < up.mesh->num_local(); ++lp)
       for (int j = f.begin(1); j < f.end(1); ++j)
-        for (int i = f.begin(0); i < f.end(0); ++i) {
-          double sum = 0;
-          for (int k = 0; k < 4; ++k) sum += fine(lp, layout.species0 + k, 0, j, i);
-          worst = std::max(worst, std::fabs(sum / fine(lp, 0, 0, j, i) - 1.0));
-        }
-    double global = 0;
-    MPI_Allreduce(&worst, &global, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-    return global;
+        for (int i = f.begin(0); i < f.end(0); ++i) worst = std::max(worst, fraction_sum_error(fine, layout, lp, 0, j, i));
+    return max_over_ranks(worst);
   };
   VarLayout untied = layout;
   untied.species0 = -1;
@@ -247,9 +227,7 @@ TEST(Regrid, ChildrenBesideAReflectingWallSeeTheWallFlipTheirMaterialsShear) {
           worst = std::max(worst, std::fabs(fine(lp, shear, 0, j, i) - b * x) / b);
         }
     }
-    double global = 0;
-    MPI_Allreduce(&worst, &global, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-    return global;
+    return max_over_ranks(worst);
   };
   double worst[2];
   for (int own = 0; own < 2; ++own) {
