@@ -27,6 +27,7 @@
 #pragma once
 #include "core/math.hpp"
 #include "core/types.hpp"
+#include "core/var_layout.hpp"
 
 namespace pbxshock {
 
@@ -45,6 +46,7 @@ struct ProlongationStencil {
   Real centre, slope_sum[3] = {0, 0, 0}, cross[3] = {0, 0, 0};
   Real lo, hi;
 
+  ProlongationStencil() = default;  // for arrays of them (prolong_state_in)
   template <class CoarseAt>
   KOKKOS_INLINE_FUNCTION explicit ProlongationStencil(const CoarseAt& at) : centre(at(0, 0, 0)), lo(centre), hi(centre) {
     for (int d = 0; d < DIM; ++d) {
@@ -120,26 +122,29 @@ KOKKOS_INLINE_FUNCTION Real prolonged_value(const CoarseAt& at, int dim, int cx,
 
 // Every variable of child (cx, cy, cz) of a pack with nv variables: at(v, ox, oy, oz) reads
 // variable v of the coarse cell at that offset, store(v, value) writes the child's. With
-// species0 > 0 (the species follow the hydro variables; -1 without) and the limited slope, the density (variable 0) and the partial densities
-// (variables species0 to nv - 1) share the smallest of their limiter factors (see the file
-// comment); every other variable, and every other slope, is prolonged as prolonged_value.
+// species0 > 0 (the species follow the hydro variables; -1 without) and the limited slope,
+// the density (variable 0) and the partial densities (variables species0 to nv - 1) share the
+// smallest of their limiter factors (see the file comment); every other variable, and every
+// other slope, is prolonged as prolonged_value.
 template <int DIM, class VarAt, class Store>
 KOKKOS_INLINE_FUNCTION void prolong_state_in(const VarAt& at, int nv, int species0, int cx, int cy, int cz,
                                              ProlongationSlope slope, const Store& store) {
-  const bool tied = species0 > 0 && slope == ProlongationSlope::limited;
-  auto is_tied = [&](int v) { return tied && (v == 0 || v >= species0); };
+  // Every layout with species holds Tarver's four (core/var_layout.hpp): the tied variables'
+  // stencils, built once for the factor, are kept for their children.
+  const bool tied = species0 > 0 && nv - species0 <= tarver_species && slope == ProlongationSlope::limited;
+  ProlongationStencil<DIM> kept[1 + tarver_species];  // rho, then the species in order
   Real tied_theta = 1;
   if (tied)
-    for (int v = 0; v < nv; ++v) {
-      if (!is_tied(v)) continue;
-      const ProlongationStencil<DIM> s([&](int ox, int oy, int oz) { return at(v, ox, oy, oz); });
-      const Real theta = s.limiter_factor();
+    for (int t = 0; t < 1 + nv - species0; ++t) {
+      const int v = t == 0 ? 0 : species0 + t - 1;
+      kept[t] = ProlongationStencil<DIM>([&](int ox, int oy, int oz) { return at(v, ox, oy, oz); });
+      const Real theta = kept[t].limiter_factor();
       tied_theta = theta < tied_theta ? theta : tied_theta;
     }
   for (int v = 0; v < nv; ++v) {
-    auto of_v = [&](int ox, int oy, int oz) { return at(v, ox, oy, oz); };
-    if (is_tied(v)) store(v, ProlongationStencil<DIM>(of_v).limited_child(cx, cy, cz, tied_theta));
-    else store(v, prolonged_value_in<DIM>(of_v, cx, cy, cz, slope));
+    if (tied && v == 0) store(v, kept[0].limited_child(cx, cy, cz, tied_theta));
+    else if (tied && v >= species0) store(v, kept[1 + v - species0].limited_child(cx, cy, cz, tied_theta));
+    else store(v, prolonged_value_in<DIM>([&](int ox, int oy, int oz) { return at(v, ox, oy, oz); }, cx, cy, cz, slope));
   }
 }
 
