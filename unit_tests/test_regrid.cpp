@@ -7,7 +7,8 @@
 //   (restriction of prolongation is the identity), also when the refined mesh's rank
 //   boundaries cut families in two (the regrid then first moves them onto one rank);
 // - refined children of a state with species keep their mass fractions summing to 1, and
-//   those beside a wall see the wall flip their own material's shear stresses.
+//   those beside a wall see the wall flip their own material's shear stresses, and those
+//   beside a piston their own material's inflow state.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -66,6 +67,13 @@ long unbalanced_pairs(const Forest& tree) {
           if (std::abs(tree.leaf(n).level - tree.leaf(g).level) > 1) ++bad;
       }
   return bad;
+}
+
+// A material's ghost rule on `mesh` that only sets its layout (no inflow of its own).
+MaterialGhostFill rule_of_layout(const Mesh& mesh, const VarLayout& vars) {
+  FluxModel model;
+  model.vars = vars;
+  return material_ghost_fill(mesh, model);
 }
 
 std::unique_ptr<Mesh> root_mesh(int rank, int nranks) {
@@ -181,7 +189,8 @@ TEST(Regrid, RefinedChildrenOfAReactingStateKeepTheirMassFractionsSummingToOne) 
     const PatchShape& s = mesh->shape();
     Pack5 u("reacting", mesh->num_local(), layout.nvar, s.total(2), s.total(1), s.total(0));
     set_random_reacting_state(*mesh, u, layout, 1000);
-    RegridResult up = regrid(*mesh, std::vector<int>(mesh->num_local(), 1), {RegridPack{&u, ProlongationSlope::limited, given}});
+    RegridResult up = regrid(*mesh, std::vector<int>(mesh->num_local(), 1),
+                             {RegridPack{&u, ProlongationSlope::limited, rule_of_layout(*mesh, given)}});
     EXPECT_EQ(up.refined, 4 * 16);
     auto fine = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
     const PatchShape& f = up.mesh->shape();
@@ -202,7 +211,7 @@ TEST(Regrid, ChildrenBesideAReflectingWallSeeTheWallFlipTheirMaterialsShear) {
   // (two branches: 13), as in a multi-material run, with a reflecting wall at x = 0. Its shear
   // stress rho S_xy = b x is odd about the wall, so with the wall's flip the ghost cells
   // continue the line, and the children of the wall cells (central slopes, not limited on a
-  // monotone line) are exactly b x_child, within 1e-14 of b. Without RegridPack::vars the
+  // monotone line) are exactly b x_child, within 1e-14 of b. Without RegridPack::ghosts the
   // fill falls back to a layout of the pack's size with no stress branches (the mesh's has
   // 13 variables, the pack 9), so the ghost mirrors S_xy unflipped, the wall cell is a local minimum and its children flat:
   // off by b h / 4 at the wall.
@@ -211,9 +220,9 @@ TEST(Regrid, ChildrenBesideAReflectingWallSeeTheWallFlipTheirMaterialsShear) {
   const double b = 3.0;
   BoundaryConditions bc = periodic_everywhere();
   bc.kind[0] = bc.kind[1] = BoundaryKind::reflecting;
-  auto worst_at_the_wall = [&](const RegridPack& how, Pack5& u, std::unique_ptr<Mesh>& mesh) {
-    RegridPack p = how;
-    p.pack = &u;
+  auto worst_at_the_wall = [&](bool own, Pack5& u, std::unique_ptr<Mesh>& mesh) {
+    RegridPack p{&u, ProlongationSlope::limited};
+    if (own) p.ghosts = rule_of_layout(*mesh, solid);
     RegridResult up = regrid(*mesh, std::vector<int>(mesh->num_local(), 1), {p});
     auto fine = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
     const PatchShape& f = up.mesh->shape();
@@ -247,12 +256,71 @@ TEST(Regrid, ChildrenBesideAReflectingWallSeeTheWallFlipTheirMaterialsShear) {
         }
     }
     Kokkos::deep_copy(u, h);
-    worst[own] = worst_at_the_wall(own ? RegridPack{nullptr, ProlongationSlope::limited, solid}
-                                       : RegridPack{nullptr, ProlongationSlope::limited}, u, mesh);
+    worst[own] = worst_at_the_wall(own, u, mesh);
   }
   const double h_fine = 1.0 / 64;
   EXPECT_LT(worst[1], 1e-14);
   EXPECT_GT(worst[0], 0.2 * h_fine) << "without the pack's layout the wall cell's children should be flat";
+}
+
+TEST(Regrid, ChildrenBesideAPistonSeeTheirMaterialsOwnInflowState) {
+  // Several materials: only the piston's material takes the mesh's Rankine-Hugoniot inflow
+  // state, the others zero gradient (HydroSolver::set_piston_inflow). The regrid must fill
+  // each pack's parents with its own. A gas with rho = 1 + x and a piston at x = 0 whose
+  // mesh inflow density continues that line into the first ghost layer (1 - h/2):
+  // - with the mesh's inflow, the children of the wall cells lie on the line (central slopes
+  //   on a monotone line are not limited): within 1e-14;
+  // - with a rule of zero gradient, the wall cell is the least of its stencil, so the
+  //   limiter makes its children flat: each equals its parent within 1e-14, h/4 off the line.
+  const double h = 1.0 / 32;
+  BoundaryConditions bc = periodic_everywhere();
+  bc.kind[0] = bc.kind[1] = BoundaryKind::piston;
+  bc.hugoniot_inflow = true;
+  bc.inflow_density[0] = 1.0 - 0.5 * h;
+  bc.inflow_energy[0] = 2.0;
+  auto children_at_the_piston = [&](bool zero_gradient_rule, double* off_line, double* off_parent) {
+    auto mesh = std::make_unique<Mesh>(unit_box(2, 4, 8), bc, world_rank(), world_size(), VarLayout(),
+                                       ReplicatedForest(2, {4, 4, 1}, {false, true, true}, 2));
+    const PatchShape& s = mesh->shape();
+    Pack5 u = gas_pack(*mesh);
+    auto q = Kokkos::create_mirror_view(u);
+    for (int lp = 0; lp < mesh->num_local(); ++lp) {
+      const PatchGeometry& g = mesh->geometry(lp);
+      for (int j = s.begin(1); j < s.end(1); ++j)
+        for (int i = s.begin(0); i < s.end(0); ++i) {
+          q(lp, cons::density, 0, j, i) = 1.0 + g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0];
+          q(lp, cons::energy, 0, j, i) = 2.0;
+        }
+    }
+    Kokkos::deep_copy(u, q);
+    MaterialGhostFill rule = rule_of_layout(*mesh, VarLayout());
+    if (zero_gradient_rule) {
+      rule.side_inflow = RealView1("zero_gradient_inflow", 12);  // density 0 on every side
+    }
+    RegridResult up = regrid(*mesh, std::vector<int>(mesh->num_local(), 1), {RegridPack{&u, ProlongationSlope::limited, rule}});
+    auto fine = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
+    const PatchShape& f = up.mesh->shape();
+    double line = 0, parent = 0;
+    for (int lp = 0; lp < up.mesh->num_local(); ++lp) {
+      const PatchGeometry& g = up.mesh->geometry(lp);
+      if (g.x0[0] != 0.0) continue;  // the patches on the piston
+      for (int j = f.begin(1); j < f.end(1); ++j)
+        for (int i = f.begin(0); i < f.begin(0) + 2; ++i) {
+          const double x = g.x0[0] + (i - f.ng[0] + 0.5) * g.dx[0];
+          line = std::max(line, std::fabs(fine(lp, cons::density, 0, j, i) - (1.0 + x)));
+          parent = std::max(parent, std::fabs(fine(lp, cons::density, 0, j, i) - (1.0 + 0.5 * h)));
+        }
+    }
+    *off_line = max_over_ranks(line);
+    *off_parent = max_over_ranks(parent);
+  };
+  double line, parent;
+  children_at_the_piston(false, &line, &parent);
+  EXPECT_LT(line, 1e-14) << "the mesh's inflow continues the line";
+  EXPECT_GT(parent, 0.2 * h);
+  children_at_the_piston(true, &line, &parent);
+  EXPECT_LT(parent, 1e-14) << "zero gradient: the wall cell is its stencil's least, its children flat";
+  EXPECT_GT(line, 0.2 * h);
 }
 
 TEST(Regrid, BitFlagsAreCopiedToChildrenAndOredIntoParents) {

@@ -81,11 +81,12 @@ Real restricted_bits(const FineAt& at, int dim) {
   return Real(bits);
 }
 
-// Whether a pack comes with its own layout (RegridPack::vars).
-bool own_layout(const RegridPack& p) { return p.vars.nvar == int(p.pack->extent(1)); }
+// The first variable of a pack's species (-1: none, or not a material's state).
+int species0_of(const RegridPack& p) { return p.ghosts ? p.ghosts->model.vars.species0 : -1; }
 
+// The parents' ghosts as the pack's solver fills them (its rule), or in the mesh's layout.
 void fill_pack_ghosts(Mesh& mesh, const RegridPack& p) {
-  if (own_layout(p)) exchange_halos(mesh.halo(), *p.pack, p.vars);
+  if (p.ghosts) fill_material_ghosts(mesh.halo(), *p.pack, *p.ghosts);
   else exchange_halos(mesh.halo(), *p.pack);
 }
 
@@ -153,7 +154,12 @@ RegridResult regrid(Mesh& mesh, const std::vector<int>& flags, const std::vector
   const int family = 1 << mesh.shape().dim;
 
   std::vector<Pack5*> pack_list;
-  for (const RegridPack& p : packs) pack_list.push_back(p.pack);
+  for (const RegridPack& p : packs) {
+    if (p.ghosts && p.ghosts->model.vars.nvar != int(p.pack->extent(1)))
+      throw std::logic_error("regrid: pack " + p.pack->label() + " holds " + std::to_string(p.pack->extent(1)) +
+                             " variables, its ghost rule's layout " + std::to_string(p.ghosts->model.vars.nvar));
+    pack_list.push_back(p.pack);
+  }
   const std::vector<int> aligned = family_aligned(mesh.partition(), sources, old_size, family);
   if (aligned != mesh.partition()) redistribute_patches(mesh, aligned, pack_list);
   // The parents' ghost cells hold the slopes' neighbours at their patch edges.
@@ -170,7 +176,7 @@ RegridResult regrid(Mesh& mesh, const std::vector<int>& flags, const std::vector
     HostPack out = Kokkos::create_mirror_view(next);
     for (int np = 0; np < fresh.num_local(); ++np) {
       const int gid = fresh.local_gids()[np];
-      build_leaf(mesh, in, fresh.tree().leaf(gid), sources[gid], p.slope, own_layout(p) ? p.vars.species0 : -1, out, np);
+      build_leaf(mesh, in, fresh.tree().leaf(gid), sources[gid], p.slope, species0_of(p), out, np);
     }
     Kokkos::deep_copy(next, out);
     *p.pack = next;

@@ -10,9 +10,11 @@
 // partition asked for.
 #pragma once
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "amr/coarse_fine_ops.hpp"
+#include "mesh/material_ghost_fill.hpp"
 #include "mesh/mesh.hpp"
 
 namespace pbxshock {
@@ -20,11 +22,12 @@ namespace pbxshock {
 struct RegridPack {
   Pack5* pack;              // (local patch, var, k, j, i) over the mesh's local patches; replaced
   ProlongationSlope slope;  // limited for a state, central for a levelset
-  // A state's own layout, when its variable count is the pack's: the parents' ghost cells
-  // are filled with it (a wall flips this material's shear stresses), and its rho and rho Y_i
-  // share a limiter factor. Otherwise (a levelset, the bond bits, or a pack left at the
-  // default) the mesh's halo layout fills them, as for a gas.
-  VarLayout vars = VarLayout();
+  // A material's state: the rule its solver fills its ghosts by (its own layout, so a wall
+  // flips its shear stresses; its own piston inflow; its free-surface release). The parents'
+  // ghost cells are filled by it before they are prolonged, and its rho and rho Y_i share a
+  // limiter factor. Without one (a levelset, the bond bits) the mesh's halo layout fills
+  // them, as for a gas.
+  std::optional<MaterialGhostFill> ghosts = std::nullopt;
 };
 
 struct RegridResult {

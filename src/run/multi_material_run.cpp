@@ -208,7 +208,7 @@ void MultiMaterialRun::restarted(const RunClock& clock) {
 
 std::vector<CarriedPack> MultiMaterialRun::regrid_state() {
   std::vector<CarriedPack> packs;
-  for (int m = 0; m < solver_->count(); ++m) packs.push_back({solver_->conserved(m), ProlongationSlope::limited, solver_->material(m).vars});
+  for (int m = 0; m < solver_->count(); ++m) packs.push_back({solver_->conserved(m), ProlongationSlope::limited, solver_->material_solver(m).ghost_fill()});
   packs.push_back({solver_->levelsets().phi(), ProlongationSlope::central});
   packs.push_back({solver_->interface_state(), ProlongationSlope::bit_flags});
   return packs;

@@ -4,6 +4,7 @@
 // owns the clock, the output schedule and the files; a RunModel owns the state, steps it, and
 // says what the field dumps, history, probes and checkpoints read of it.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "io/checkpoint.hpp"
 #include "io/hdf5_patch_file.hpp"
 #include "input/param_spec.hpp"
+#include "mesh/material_ghost_fill.hpp"
 #include "output/derived_fields.hpp"
 #include "reduce/reaction_totals.hpp"
 
@@ -48,7 +50,7 @@ inline int field_index_of(const std::vector<OutputField>& list, const std::strin
 struct CarriedPack {
   Pack5 pack;
   ProlongationSlope slope;
-  VarLayout vars = VarLayout();  // a state's own layout (mesh/regrid.hpp, RegridPack::vars)
+  std::optional<MaterialGhostFill> ghosts = std::nullopt;  // a state's solver's rule (mesh/regrid.hpp, RegridPack::ghosts)
 };
 
 // What the refinement criteria (amr/refinement_indicator.hpp) read of a run: a pack holding

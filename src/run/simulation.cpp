@@ -188,7 +188,7 @@ bool Simulation::regrid_mesh(bool carry_state) {
   for (int g : mesh_->local_gids()) flags.push_back(all_flags[g]);
   std::vector<CarriedPack> state = carry_state ? model_->regrid_state() : std::vector<CarriedPack>();
   std::vector<RegridPack> packs;
-  for (auto& carried : state) packs.push_back({&carried.pack, carried.slope, carried.vars});
+  for (auto& carried : state) packs.push_back({&carried.pack, carried.slope, carried.ghosts});
   RegridResult result = regrid(*mesh_, flags, packs, balanced);
   // The model holds the old mesh by reference: it goes first. The new one is built on the new
   // mesh, as a restart from a checkpoint of this step builds it.

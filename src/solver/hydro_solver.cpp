@@ -15,10 +15,10 @@
 #include "core/mpi_broadcast.hpp"
 #include "core/variables.hpp"
 #include "flux/material_flux.hpp"
-#include "ghost/free_surface_ghosts.hpp"
 #include "flux/transported_variables.hpp"
 #include "mesh/flux_correction_plan.hpp"
 #include "mesh/halo_plan.hpp"
+#include "mesh/material_ghost_fill.hpp"
 #include "reduce/cfl.hpp"
 #include "stress/stress_rate.hpp"
 #include "stress/stress_update.hpp"
@@ -58,6 +58,7 @@ HydroSolver::HydroSolver(Mesh& mesh, const MaterialModel& material, const Scheme
     for (int d = 0; d < s.dim; ++d) boundary_faces_.dir[d] = boundary_face_fluxes(material, s, d, np);
   const BoundaryConditions& bc = mesh.boundaries();
   inflow_rate_ = piston_inflow_rate(bc.inflow_density, bc.inflow_energy);
+  ghost_fill_ = material_ghost_fill(mesh, flux_model(material));
 }
 
 double HydroSolver::piston_inflow_rate(const std::array<double, 6>& density, const std::array<double, 6>& energy) const {
@@ -85,31 +86,24 @@ double HydroSolver::piston_inflow_rate(const std::array<double, 6>& density, con
 }
 
 void HydroSolver::set_piston_inflow(const std::array<double, 6>& density, const std::array<double, 6>& energy) {
-  own_inflow_ = RealView1("material_piston_inflow", 12);
-  auto h = Kokkos::create_mirror(own_inflow_);
+  RealView1 own_inflow("material_piston_inflow", 12);
+  auto h = Kokkos::create_mirror(own_inflow);
   const BoundaryConditions& bc = mesh_.boundaries();
   for (int side = 0; side < 6; ++side) {
     const bool set = bc.kind[side] == BoundaryKind::piston && bc.hugoniot_inflow;
     h(2 * side) = set ? density[side] : 0.0;
     h(2 * side + 1) = set ? energy[side] : 0.0;
   }
-  Kokkos::deep_copy(own_inflow_, h);
+  Kokkos::deep_copy(own_inflow, h);
+  ghost_fill_.side_inflow = own_inflow;
   inflow_rate_ = piston_inflow_rate(density, energy);
 }
 
 void HydroSolver::fill_ghosts(const Pack5& u, bool every_patch, GhostLayers layers, const IntView1& deep_patches) {
-  // A material among several pushes its own inflow state: the plan's is swapped in for this
-  // exchange (the plan is shared by every material's pack) and put back after.
-  HaloPlan& plan = mesh_.halo();
-  const RealView1 mesh_inflow = plan.map.side_inflow;
-  if (own_inflow_.data()) plan.map.side_inflow = own_inflow_;
   // Only the active patches' ghosts: no kernel reads the others' (their cells are all beyond
   // the material's ghost band, where nothing is computed from neighbours).
-  exchange_halos(plan, u, material_.vars, every_patch || active_.all() ? IntView1() : active_.flags, layers,
-                 every_patch ? IntView1() : deep_patches);
-  plan.map.side_inflow = mesh_inflow;
-  if (mesh_.boundaries().any(BoundaryKind::free_surface))
-    apply_free_surface_ghosts(mesh_.halo().map, flux_model(material_), u, layers);
+  fill_material_ghosts(mesh_.halo(), u, ghost_fill_, every_patch || active_.all() ? IntView1() : active_.flags, layers,
+                       every_patch ? IntView1() : deep_patches);
 }
 
 double HydroSolver::stable_dt(const MaterialCells& cells) {

@@ -9,6 +9,7 @@
 #include "chemistry/chemistry_step.hpp"
 #include "flux/split_flux_divergence.hpp"
 #include "material/material.hpp"
+#include "mesh/material_ghost_fill.hpp"
 #include "mesh/mesh.hpp"
 #include "reduce/cfl.hpp"
 #include "solver/state_packs.hpp"
@@ -49,6 +50,8 @@ class HydroSolver {
   // at each piston side, in place of the mesh's (several materials: the piston's material has
   // the mesh's, every other one zero gradient: density 0).
   void set_piston_inflow(const std::array<double, 6>& density, const std::array<double, 6>& energy);
+  // How fill_ghosts fills this material's pack (a regrid fills the old parents with it).
+  const MaterialGhostFill& ghost_fill() const { return ghost_fill_; }
   // The patches stage() updates (default: all). A material among several leaves the patches
   // its levelset band does not reach as they are: they hold its far state, which no update
   // would change (solver/ghost_fluid_solver).
@@ -76,7 +79,9 @@ class HydroSolver {
   // The signal rate (1/s) of the states pistons push in, which the time step must cover from
   // the first step on, before any interior cell holds them.
   double inflow_rate_ = 0;
-  RealView1 own_inflow_;  // set_piston_inflow's states as the ghost map holds them; empty: the mesh's
+  // This material's ghost rule: its layout, its inflow states (set_piston_inflow; else the
+  // mesh's) and its free-surface release. A regrid fills the parents with it too.
+  MaterialGhostFill ghost_fill_;
   StatePacks state_;
   Pack5 u0_, du_;
   // The sweeps' boundary face fluxes, per direction, where the mesh has coarse-fine faces
