@@ -3,7 +3,8 @@
 // prolongation reproduces a linear field exactly and, with its cross terms, the cell averages
 // of a quadratic one; limited prolongation creates no new extrema and equals central where
 // the field is monotone; a state's density and partial densities, prolonged with one limiter
-// factor, keep every child's mass fractions summing to 1. References are exact: the cell average of a linear field is its
+// factor, keep every child's mass fractions summing to 1; with a smooth range, stencils that
+// vary by less than it keep their central children and the others stay bounded. References are exact: the cell average of a linear field is its
 // value at the cell centre, and that of a quadratic adds (c_xx + c_yy + c_zz) h^2 / 12 for a
 // cube of side h (the mean of (x - x_c)^2 over the cell; the mixed terms average to zero).
 #include <gtest/gtest.h>
@@ -32,11 +33,12 @@ struct Grid {
 };
 
 // The children of coarse cell (i, j, k), in child-bit order (x lowest).
-std::vector<double> children(Grid& g, int i, int j, int k, ProlongationSlope slope) {
+// smooth_range: as the ghost cells' (0: the strict bound).
+std::vector<double> children(Grid& g, int i, int j, int k, ProlongationSlope slope, double smooth_range = 0) {
   auto at = [&](int ox, int oy, int oz) { return g(i + ox, j + oy, k + oz); };
   std::vector<double> out;
   for (int c = 0; c < (1 << g.dim); ++c)
-    out.push_back(prolonged_value(at, g.dim, c & 1, (c >> 1) & 1, (c >> 2) & 1, slope));
+    out.push_back(prolonged_value(at, g.dim, c & 1, (c >> 1) & 1, (c >> 2) & 1, slope, smooth_range));
   return out;
 }
 
@@ -167,6 +169,64 @@ TEST(CoarseFineOps, LimitedProlongationCreatesNoNewExtrema) {
   g(1, 1, 0) = 2.0;
   g(0, 1, 0) = 1.0, g(2, 1, 0) = 1.5, g(1, 0, 0) = 0.5, g(1, 2, 0) = 1.9;
   for (double kid : children(g, 1, 1, 0, ProlongationSlope::limited)) EXPECT_EQ(kid, 2.0);
+}
+
+TEST(CoarseFineOps, SmoothRangeKeepsCentralChildrenOnlyWhereTheStencilVariesLittle) {
+  // The ghost cells' smooth range (coarse_fine_ops.hpp): a stencil spanning at most
+  // smooth_range of its largest magnitude keeps its central children, any other is limited.
+  const double range = 0.05;
+  // A smooth maximum: 1 + 0.01 (1 - r^2/4) sampled off-centre, spanning 1 % of its value. The
+  // strict bound flattens its children (all 1.0099); the smooth range gives the central ones,
+  // which rise above the stencil (the shape of the peak, not an oscillation).
+  Grid peak(2, 3);
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) {
+      const double x = i - 1 + 0.3, y = j - 1 - 0.2;
+      peak(i, j, 0) = 1.0 + 0.01 * (1.0 - (x * x + y * y) / 4.0);
+    }
+  const std::vector<double> central = children(peak, 1, 1, 0, ProlongationSlope::central);
+  const std::vector<double> smooth = children(peak, 1, 1, 0, ProlongationSlope::limited, range);
+  const std::vector<double> strict = children(peak, 1, 1, 0, ProlongationSlope::limited, 0.0);
+  double top = 0;
+  for (double v : peak.v) top = std::max(top, v);
+  bool rises = false;
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_EQ(smooth[c], central[c]);
+    EXPECT_LE(strict[c], top);
+    rises = rises || central[c] > top;
+  }
+  EXPECT_TRUE(rises) << "the central children of an off-centre peak rise above its cells";
+  // A 10 % jump beside the cell is limited with the smooth range as without it: every child
+  // within its face neighbours' range.
+  Grid jump(2, 3);
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) jump(i, j, 0) = (i == 2 ? 1.1 : 1.0) + 0.001 * j;
+  const std::vector<double> limited = children(jump, 1, 1, 0, ProlongationSlope::limited, range);
+  const std::vector<double> bounded = children(jump, 1, 1, 0, ProlongationSlope::limited, 0.0);
+  for (int c = 0; c < 4; ++c) EXPECT_EQ(limited[c], bounded[c]);
+  // Random stencils of positive values spanning at most the range: in 2D the children stay
+  // within 0.28 of the stencil's span W of it (W/8 per slope, W/32 for the cross term), in 3D
+  // 0.47 W, so they stay positive.
+  std::mt19937 rng(3);
+  for (int dim : {2, 3}) {
+    std::uniform_real_distribution<double> value(1.0, 1.0 + range);
+    Grid g(dim, 5);
+    for (double& v : g.v) v = value(rng);
+    const double bound = dim == 2 ? 0.28 : 0.47;
+    double worst = 0;
+    for (int k = 0; k < (dim >= 3 ? g.n : 1); ++k)
+      for (int j = 0; j < g.n; ++j)
+        for (int i = 0; i < g.n; ++i) {
+          double lo = 1e300, hi = -1e300;
+          for (int oz = (dim >= 3 ? -1 : 0); oz <= (dim >= 3 ? 1 : 0); ++oz)
+            for (int oy = -1; oy <= 1; ++oy)
+              for (int ox = -1; ox <= 1; ++ox) lo = std::min(lo, g(i + ox, j + oy, k + oz)), hi = std::max(hi, g(i + ox, j + oy, k + oz));
+          for (double kid : children(g, i, j, k, ProlongationSlope::limited, range))
+            worst = std::max(worst, std::max(lo - kid, kid - hi) / (hi - lo));
+        }
+    EXPECT_LE(worst, bound) << "dim " << dim;
+    EXPECT_GT(worst, 0.0) << "dim " << dim << ": the random stencils should overshoot somewhere";
+  }
 }
 
 TEST(CoarseFineOps, TiedSpeciesKeepEveryChildsMassFractionsSummingToOne) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "run_helpers.hpp"
+#include "sanitizer_skip.hpp"
 
 namespace {
 
@@ -39,19 +40,19 @@ double vortex_l1(int cells, double end_time, bool refined_box = false) {
                         .set("Boundary/y_high", "periodic")
                         .set("Initial Condition/type", "isentropic_vortex");
   if (refined_box)
-    // The box touches root patch (3, 3) only, [7.5, 10)^2; with its one-patch buffer the fine
-    // region is [5, 10)^2. Outflow boundaries, so that the buffer does not wrap around the
-    // periodic box and refine everything (the vortex is e^-24 of its amplitude there).
+    // The box touches root patch (3, 3) only, [7.5, 10)^2. With its one-patch buffer, which
+    // wraps round the periodic box, the fine region is [5, 10) u [0, 2.5) along each axis:
+    // the vortex starts at the corner (5, 5) of the coarse patch [2.5, 5)^2, on the
+    // coarse-fine faces x = 5 and y = 5, and ends at (7, 7), inside the fine region.
+    // Periodic rather than outflow sides: zero-gradient outflow adds an error of its own that
+    // converges slower (uniform base mesh, outflow: L1 1.254e-5 at 256 against 6.616e-6
+    // periodic), which hid the coarse-fine faces' order at base 256 (docs/refinement.md).
     deck.set("Mesh/max_level", 1)
         .set("Refinement/density_jump", 0.0)
         .set("Refinement/box_x_min", 7.6)
         .set("Refinement/box_x_max", 8.7)
         .set("Refinement/box_y_min", 7.6)
-        .set("Refinement/box_y_max", 8.7)
-        .set("Boundary/x_low", "outflow")
-        .set("Boundary/x_high", "outflow")
-        .set("Boundary/y_low", "outflow")
-        .set("Boundary/y_high", "outflow");
+        .set("Refinement/box_y_max", 8.7);
   std::ostringstream log;
   auto sim = testing_helpers::run_deck(deck, log);
   // Each cell weighted by its own area (the refined run's cells differ).
@@ -80,22 +81,25 @@ TEST(IsentropicVortex, ThirdOrderDensityConvergence) {
   EXPECT_GE(r1, 2.0);  // the coarsest grid (3 cells per core radius) is not yet asymptotic
 }
 
-// DISABLED: it fails. Measured (2026-12-23, limited prolongation with cross terms): L1(rho)
-// 1.394e-3, 2.159e-4, 6.466e-5 for base 32, 64, 128, orders 2.69 and 1.74, against the
-// issue's >= 2; base 256 (by hand) gives 1.079e-5, order 2.58 from 128. Central (unlimited)
-// prolongation passes (2.67, 2.55); the limiter costs the difference at base 128. Before
-// the cross terms (minmod slopes) the orders were 2.17 and 1.69, and 1.19 from 128 to 256.
-// The experiments are in docs/refinement.md ("Not built yet"). Kept as the target for that
-// work; run it with --gtest_also_run_disabled_tests.
-TEST(IsentropicVortex, DISABLED_CrossingIntoAStaticRefinedBoxConvergesAtSecondOrder) {
+TEST(IsentropicVortex, CrossingIntoAStaticRefinedBoxConvergesAtSecondOrder) {
   // Issue 10: the vortex moves from (5, 5) to (7, 7), from the coarse-fine faces at x = 5 and
-  // y = 5 into the region [5, 10)^2 one level finer. The coarse-fine interface (limited
-  // prolongation of the coarse buffer, flux correction) is locally of lower order than ENO3;
-  // the issue asks for >= 2.
+  // y = 5 into a region one level finer. The coarse-fine faces (prolonged ghost cells, flux
+  // correction) are locally of lower order than ENO3; the issue asks for order >= 2.
+  // Measured (2026-12-24, Mesh/prolongation_smooth_range 0.05, the default): L1(rho)
+  // 1.462e-3, 2.158e-4, 3.227e-5 for base 32, 64, 128, orders 2.76 and 2.74; base 256 (by
+  // hand) 5.983e-6, order 2.43 from 128. With the strict limiter everywhere (0) the orders
+  // are 2.71 and 1.86 (6.137e-5 at 128): the bound flattens the ghost children near the
+  // core's smooth extrema. Smooth ranges 0.01 to 0.1 all give 3.22e-5 to 3.24e-5 at 128.
+  // The refined run must also beat its uniform base mesh (4.773e-5 at 128), as refinement
+  // should where the vortex is.
+  PBX_SKIP_UNDER_ASAN("four runs up to 44k cells; CoarseFineGhosts.* and RefinedSod.* cross the same prolongation there");
   const double t = 2.0;
   const double e1 = vortex_l1(32, t, true), e2 = vortex_l1(64, t, true), e3 = vortex_l1(128, t, true);
   const double r1 = std::log2(e1 / e2), r2 = std::log2(e2 / e3);
+  const double uniform = vortex_l1(128, t);
   std::cout << "vortex into a refined box, L1(rho): base 32: " << e1 << "  64: " << e2 << "  128: " << e3 << "  orders "
-            << r1 << ", " << r2 << std::endl;
+            << r1 << ", " << r2 << "; uniform base 128: " << uniform << std::endl;
+  EXPECT_GE(r1, 2.0);
   EXPECT_GE(r2, 2.0);
+  EXPECT_LT(e3, uniform);
 }

@@ -15,6 +15,16 @@
 //   left each child second-order accurate, with an error alternating in sign from child to
 //   child, and the isentropic vortex crossing into a finer region converged at order 1.2
 //   (docs/refinement.md).
+// - smooth ranges (the ghost cells only): with smooth_range > 0, a variable whose values over
+//   the whole stencil (face and diagonal neighbours) span at most smooth_range times their
+//   largest magnitude keeps its central children, unlimited. The bound above flattens the
+//   children near every smooth extremum, which cost the isentropic vortex crossing into a
+//   finer region its second order (orders 2.69, 1.74 from base 32 to 128); a jump that is a
+//   fixed fraction of the state is still limited at every resolution, while a smooth field's
+//   variation per cell falls below the threshold as the mesh is refined. The central
+//   children leave the stencil's range W by at most 0.28 W in 2D (W/8 per slope, W/32 for
+//   the cross term) and 0.47 W in 3D, so a positive variable stays positive for any
+//   smooth_range below 0.68 (the deck allows up to 0.5). A regrid's children (real cells) keep the strict bound.
 // - a state with species (prolong_state): the density and every partial density rho Y_i
 //   share one factor, the smallest of theirs. The central departures are linear in the
 //   coarse values, so the children's rho Y_i then sum to the child's rho whenever the coarse
@@ -44,7 +54,8 @@ enum class ProlongationSlope { limited, central, bit_flags };
 template <int DIM>
 struct ProlongationStencil {
   Real centre, slope_sum[3] = {0, 0, 0}, cross[3] = {0, 0, 0};
-  Real lo, hi;
+  Real lo, hi;               // the cell and its face neighbours: the bound
+  Real wide_lo, wide_hi;     // the whole stencil, diagonal neighbours too: the smooth-range test
 
   ProlongationStencil() = default;  // for arrays of them (prolong_state_in)
   template <class CoarseAt>
@@ -58,6 +69,8 @@ struct ProlongationStencil {
       hi = down > hi ? down : hi;
       hi = up > hi ? up : hi;
     }
+    wide_lo = lo;
+    wide_hi = hi;
     // Cross term of the plane of axes d1 < d2 (index d1 + d2 - 1): the mixed central
     // difference (u(+,+) - u(+,-) - u(-,+) + u(-,-)) / 4.
     for (int d1 = 0; d1 < DIM; ++d1)
@@ -65,8 +78,13 @@ struct ProlongationStencil {
         int pp[3] = {0, 0, 0}, pm[3] = {0, 0, 0};
         pp[d1] = pp[d2] = pm[d1] = 1;
         pm[d2] = -1;
-        cross[d1 + d2 - 1] = Real(0.25) * (at(pp[0], pp[1], pp[2]) - at(pm[0], pm[1], pm[2]) -
-                                           at(-pm[0], -pm[1], -pm[2]) + at(-pp[0], -pp[1], -pp[2]));
+        const Real corner[4] = {at(pp[0], pp[1], pp[2]), at(pm[0], pm[1], pm[2]), at(-pm[0], -pm[1], -pm[2]),
+                                at(-pp[0], -pp[1], -pp[2])};
+        cross[d1 + d2 - 1] = Real(0.25) * (corner[0] - corner[1] - corner[2] + corner[3]);
+        for (int c = 0; c < 4; ++c) {
+          wide_lo = corner[c] < wide_lo ? corner[c] : wide_lo;
+          wide_hi = corner[c] > wide_hi ? corner[c] : wide_hi;
+        }
       }
   }
 
@@ -82,8 +100,11 @@ struct ProlongationStencil {
 
   // The largest factor in [0, 1] of the central children's departures from the cell that
   // keeps every child within [lo, hi] (Barth & Jespersen, AIAA 89-0366): the same for every
-  // child, so they still average back to the cell.
-  KOKKOS_INLINE_FUNCTION Real limiter_factor() const {
+  // child, so they still average back to the cell. 1 where the stencil spans at most
+  // smooth_range of its largest magnitude (see the file comment; 0: never).
+  KOKKOS_INLINE_FUNCTION Real limiter_factor(Real smooth_range = 0) const {
+    const Real magnitude = wide_hi > -wide_lo ? wide_hi : -wide_lo;
+    if (wide_hi - wide_lo <= smooth_range * magnitude && smooth_range > 0) return 1;
     Real theta = 1;
     for (int c = 0; c < (1 << DIM); ++c) {
       const Real departure = central_child(c & 1, (c >> 1) & 1, (c >> 2) & 1) - centre;
@@ -104,20 +125,22 @@ struct ProlongationStencil {
 // The value of child (cx, cy, cz) (each 0 or 1; 0 on axes beyond dim) of the coarse cell
 // at(0, 0, 0), from that cell, its face neighbours at(+-1, 0, 0), ... and, for the cross
 // terms, its diagonal neighbours at(+-1, +-1, 0), ...
+// smooth_range: see the file comment (limited slopes only; 0: the strict bound everywhere).
 template <int DIM, class CoarseAt>
-KOKKOS_INLINE_FUNCTION Real prolonged_value_in(const CoarseAt& at, int cx, int cy, int cz, ProlongationSlope slope) {
+KOKKOS_INLINE_FUNCTION Real prolonged_value_in(const CoarseAt& at, int cx, int cy, int cz, ProlongationSlope slope,
+                                               Real smooth_range = 0) {
   if (slope == ProlongationSlope::bit_flags) return at(0, 0, 0);
   const ProlongationStencil<DIM> s(at);
   if (slope == ProlongationSlope::central) return s.central_child(cx, cy, cz);
-  return s.limited_child(cx, cy, cz, s.limiter_factor());
+  return s.limited_child(cx, cy, cz, s.limiter_factor(smooth_range));
 }
 
 template <class CoarseAt>
 KOKKOS_INLINE_FUNCTION Real prolonged_value(const CoarseAt& at, int dim, int cx, int cy, int cz,
-                                            ProlongationSlope slope) {
-  if (dim == 1) return prolonged_value_in<1>(at, cx, cy, cz, slope);
-  if (dim == 2) return prolonged_value_in<2>(at, cx, cy, cz, slope);
-  return prolonged_value_in<3>(at, cx, cy, cz, slope);
+                                            ProlongationSlope slope, Real smooth_range = 0) {
+  if (dim == 1) return prolonged_value_in<1>(at, cx, cy, cz, slope, smooth_range);
+  if (dim == 2) return prolonged_value_in<2>(at, cx, cy, cz, slope, smooth_range);
+  return prolonged_value_in<3>(at, cx, cy, cz, slope, smooth_range);
 }
 
 // Every variable of child (cx, cy, cz) of a pack with nv variables: at(v, ox, oy, oz) reads
@@ -128,7 +151,7 @@ KOKKOS_INLINE_FUNCTION Real prolonged_value(const CoarseAt& at, int dim, int cx,
 // other slope, is prolonged as prolonged_value.
 template <int DIM, class VarAt, class Store>
 KOKKOS_INLINE_FUNCTION void prolong_state_in(const VarAt& at, int nv, int species0, int cx, int cy, int cz,
-                                             ProlongationSlope slope, const Store& store) {
+                                             ProlongationSlope slope, const Store& store, Real smooth_range) {
   // Every layout with species holds Tarver's four (core/var_layout.hpp): the tied variables'
   // stencils, built once for the factor, are kept for their children.
   const bool tied = species0 > 0 && nv - species0 <= tarver_species && slope == ProlongationSlope::limited;
@@ -138,22 +161,24 @@ KOKKOS_INLINE_FUNCTION void prolong_state_in(const VarAt& at, int nv, int specie
     for (int t = 0; t < 1 + nv - species0; ++t) {
       const int v = t == 0 ? 0 : species0 + t - 1;
       kept[t] = ProlongationStencil<DIM>([&](int ox, int oy, int oz) { return at(v, ox, oy, oz); });
-      const Real theta = kept[t].limiter_factor();
+      const Real theta = kept[t].limiter_factor(smooth_range);
       tied_theta = theta < tied_theta ? theta : tied_theta;
     }
   for (int v = 0; v < nv; ++v) {
     if (tied && v == 0) store(v, kept[0].limited_child(cx, cy, cz, tied_theta));
     else if (tied && v >= species0) store(v, kept[1 + v - species0].limited_child(cx, cy, cz, tied_theta));
-    else store(v, prolonged_value_in<DIM>([&](int ox, int oy, int oz) { return at(v, ox, oy, oz); }, cx, cy, cz, slope));
+    else
+      store(v, prolonged_value_in<DIM>([&](int ox, int oy, int oz) { return at(v, ox, oy, oz); }, cx, cy, cz, slope,
+                                       smooth_range));
   }
 }
 
 template <class VarAt, class Store>
 KOKKOS_INLINE_FUNCTION void prolong_state(const VarAt& at, int dim, int nv, int species0, int cx, int cy, int cz,
-                                          ProlongationSlope slope, const Store& store) {
-  if (dim == 1) prolong_state_in<1>(at, nv, species0, cx, cy, cz, slope, store);
-  else if (dim == 2) prolong_state_in<2>(at, nv, species0, cx, cy, cz, slope, store);
-  else prolong_state_in<3>(at, nv, species0, cx, cy, cz, slope, store);
+                                          ProlongationSlope slope, const Store& store, Real smooth_range = 0) {
+  if (dim == 1) prolong_state_in<1>(at, nv, species0, cx, cy, cz, slope, store, smooth_range);
+  else if (dim == 2) prolong_state_in<2>(at, nv, species0, cx, cy, cz, slope, store, smooth_range);
+  else prolong_state_in<3>(at, nv, species0, cx, cy, cz, slope, store, smooth_range);
 }
 
 // The mean of the 2^dim fine cells at(i, j, k), i, j, k in {0, 1} (0 beyond dim).

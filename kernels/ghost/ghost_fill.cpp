@@ -128,6 +128,7 @@ void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& layout, c
   const long stencil_prolongations = map.stencil_prolongations;
   const ProlongationSlope slope = state_ops ? ProlongationSlope::limited : ProlongationSlope::central;
   const int species0 = state_ops ? vars.species0 : -1;  // rho and rho Y_i share one limiter factor
+  const Real smooth_range = map.prolongation_smooth_range;
   par_for_1d("prolong_ghosts", nprolong, KOKKOS_LAMBDA(const long n) {
     const int patch = p(n, prolong_col::dst_patch);
     if (!every_patch) {
@@ -159,7 +160,7 @@ void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& layout, c
       return coarse[slot[column] + v];
     };
     prolong_state(at, dim, nv, species0, child & 1, (child >> 1) & 1, (child >> 2) & 1, slope,
-                  [&](int v, Real value) { q[v * ncell] = value; });
+                  [&](int v, Real value) { q[v * ncell] = value; }, smooth_range);
     if (state_ops) apply_boundary_ops(q, ncell, p(n, prolong_col::ops), nv, vars, side_velocity, side_inflow);
   });
 }

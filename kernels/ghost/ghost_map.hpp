@@ -79,6 +79,10 @@ struct GhostMap {
   // neighbours' cells (copied), this rank's or a finer neighbour's cells restricted, each
   // mapped through the physical boundaries first.
   RealView1 coarse_buffer;
+  // A state's prolonged ghost cells keep their central children where a variable's coarse
+  // stencil spans at most this fraction of its magnitude (amr/coarse_fine_ops.hpp; 0: the
+  // limiter everywhere). Mesh/prolongation_smooth_range.
+  Real prolongation_smooth_range = 0;
   RealView1 side_velocity;   // (6): inflow normal velocity of each side's piston
   // (12): per side, the density and specific internal energy a piston pushes in; density 0
   // keeps the interior's (zero gradient).

@@ -115,6 +115,7 @@ void Mesh::build_local_patches() {
   Kokkos::deep_copy(dx_, hdx);
   Kokkos::deep_copy(volume_, hvol);
   halo_ = build_halo_plan(tree_, partition_, shape_, bc_, rank_, vars_);
+  halo_.map.prolongation_smooth_range = Real(spec_.prolongation_smooth_range);
   flux_correction_ = build_flux_correction_plan(tree_, partition_, shape_, rank_);
 }
 

@@ -24,6 +24,10 @@ struct MeshSpec {
   int ghost_layers = 0;
   // The deepest level a patch may be refined to (0: a uniform mesh); Mesh/max_level.
   int max_level = 0;
+  // Coarse-fine ghost cells keep their central (unlimited) children where a variable's coarse
+  // stencil spans at most this fraction of its magnitude; Mesh/prolongation_smooth_range
+  // (amr/coarse_fine_ops.hpp).
+  double prolongation_smooth_range = 0.05;
 };
 
 // Messages to and from one other rank.

@@ -20,7 +20,12 @@ ListSpec mesh_parameters() {
   }
   s.integer("max_level", 0, "Deepest refinement level (0: a uniform mesh; up to 3, four levels in all). Each level "
             "halves the cell size; where patches refine is set by the Refinement sublist (docs/refinement.md). "
-            "Needs patch_cells even and at least 6 along each used axis.", 0, 3);
+            "Needs patch_cells even and at least 6 along each used axis.", 0, 3)
+      .real("prolongation_smooth_range", 0.05, "", "Refined meshes: the coarse-fine ghost cells are prolonged from "
+            "their coarse neighbours with limited slopes (no new extrema), except where a variable varies over the "
+            "coarse stencil by at most this fraction of its magnitude: there the children are the central, "
+            "unlimited ones, which keep smooth extrema second-order accurate (docs/refinement.md). 0: limited "
+            "everywhere. A regrid's new cells are always limited.", 0, 0.5);
   return s;
 }
 
@@ -28,6 +33,7 @@ MeshSpec read_mesh(const Teuchos::ParameterList& p) {
   MeshSpec m;
   m.dim = p.get<int>("dimensions");
   m.max_level = p.get<int>("max_level");
+  m.prolongation_smooth_range = p.get<double>("prolongation_smooth_range");
   const char* axes[3] = {"x", "y", "z"};
   for (int d = 0; d < 3; ++d) {
     const std::string a = axes[d];
