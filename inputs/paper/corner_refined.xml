@@ -6,12 +6,12 @@
      around them (Refinement/buffer_cells; at CFL 0.5 a front crosses 2.5 cells between the
      regrids every 5 steps). 0.4 um, the uniform deck's spacing, does not tile into 4 levels
      of even patches of at least 12 cells (500 = 4 x 125).
-     Against the same deck uniform at 0.625 um (perf/RESULTS.md, "Consistent species
-     fluxes" and "Tied species in the prolongation"; 2 cores): 1.82 times fewer cell-updates,
-     141 s against 152 s; F(15 ns) 2.6 times the uniform run's (the uniform run at CFL 0.45
-     gives 2.9 times: F this early in ignition is that sensitive), the hottest HMX cell 1.5 %
-     hotter, but the binder's peak temperature 7 % lower, not understood yet
-     (docs/refinement.md, "Not built yet"). Take its F(t) as an order of magnitude.
+     Against the same deck uniform at 0.625 um (perf/RESULTS.md, "Tied species in the
+     prolongation" and "Smooth ranges in the ghost prolongation"; 2 cores): 1.82 times fewer
+     cell-updates, about 145 s against 152 s; F(15 ns) 2.1 times the uniform run's (the
+     uniform run at CFL 0.45 gives 2.9 times: F this early in ignition is that sensitive), the
+     hottest HMX cell 4 % hotter, and the binder's peak temperature 4 % lower, not understood
+     yet (docs/refinement.md, "Not built yet"). Take its F(t) as an order of magnitude.
      Run: ./build/openmp/pbxshock inputs/paper/corner_refined.xml   (README.md; outputs:
      docs/output.md; multi-level dumps: docs/refinement.md) -->
 <ParameterList name="pbxshock">
