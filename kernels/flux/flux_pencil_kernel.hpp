@@ -187,7 +187,18 @@ void launch(const FluxModel& mat, Real bias, Real limiter_dt, const PatchShape& 
       }
       Real face[nvmax][LANES];
       constexpr int first_componentwise = CHARACTERISTIC ? hydro_fields : 0;
-      for (int v = first_componentwise; v < nv; ++v)
+      // The species' faces are not reconstructed: they follow the mass flux below, and the
+      // positivity limiter's factor reads the hydro variables only (their LLF-ENO3 faces cost
+      // a third of a reacting solid's face loop and were overwritten).
+      // A fluid's window (5 variables) has none: its loop bound stays the exact count.
+      int reconstructed_end = nv;
+      if constexpr (NVMAX > cons::count)
+        if (species_first >= 0) {
+          reconstructed_end = species_first;
+          for (int v = species_first; v < nv; ++v)
+            for (int l = 0; l < LANES; ++l) face[v][l] = 0;
+        }
+      for (int v = first_componentwise; v < reconstructed_end; ++v)
         for (int l = 0; l < LANES; ++l) {
           Real dqs[width], dfs[width];
           for (int s = 1; s < width; ++s) {
