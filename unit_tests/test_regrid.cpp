@@ -69,6 +69,19 @@ long unbalanced_pairs(const Forest& tree) {
   return bad;
 }
 
+// Calls at(lp, j, i, x) for the first two cell columns of every patch on the domain's low x
+// side (the cells a wall or piston there shapes when they are prolonged).
+template <class At>
+void for_cells_beside_low_x(const Mesh& mesh, const At& at) {
+  const PatchShape& f = mesh.shape();
+  for (int lp = 0; lp < mesh.num_local(); ++lp) {
+    const PatchGeometry& g = mesh.geometry(lp);
+    if (g.x0[0] != 0.0) continue;
+    for (int j = f.begin(1); j < f.end(1); ++j)
+      for (int i = f.begin(0); i < f.begin(0) + 2; ++i) at(lp, j, i, g.x0[0] + (i - f.ng[0] + 0.5) * g.dx[0]);
+  }
+}
+
 // A material's ghost rule on `mesh` that only sets its layout (no inflow of its own).
 MaterialGhostFill rule_of_layout(const Mesh& mesh, const VarLayout& vars) {
   FluxModel model;
@@ -225,17 +238,10 @@ TEST(Regrid, ChildrenBesideAReflectingWallSeeTheWallFlipTheirMaterialsShear) {
     if (own) p.ghosts = rule_of_layout(*mesh, solid);
     RegridResult up = regrid(*mesh, std::vector<int>(mesh->num_local(), 1), {p});
     auto fine = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
-    const PatchShape& f = up.mesh->shape();
     double worst = 0;
-    for (int lp = 0; lp < up.mesh->num_local(); ++lp) {
-      const PatchGeometry& g = up.mesh->geometry(lp);
-      if (g.x0[0] != 0.0) continue;  // the patches on the wall
-      for (int j = f.begin(1); j < f.end(1); ++j)
-        for (int i = f.begin(0); i < f.begin(0) + 2; ++i) {
-          const double x = g.x0[0] + (i - f.ng[0] + 0.5) * g.dx[0];
-          worst = std::max(worst, std::fabs(fine(lp, shear, 0, j, i) - b * x) / b);
-        }
-    }
+    for_cells_beside_low_x(*up.mesh, [&](int lp, int j, int i, double x) {
+      worst = std::max(worst, std::fabs(fine(lp, shear, 0, j, i) - b * x) / b);
+    });
     return max_over_ranks(worst);
   };
   double worst[2];
@@ -299,18 +305,11 @@ TEST(Regrid, ChildrenBesideAPistonSeeTheirMaterialsOwnInflowState) {
     }
     RegridResult up = regrid(*mesh, std::vector<int>(mesh->num_local(), 1), {RegridPack{&u, ProlongationSlope::limited, rule}});
     auto fine = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
-    const PatchShape& f = up.mesh->shape();
     double line = 0, parent = 0;
-    for (int lp = 0; lp < up.mesh->num_local(); ++lp) {
-      const PatchGeometry& g = up.mesh->geometry(lp);
-      if (g.x0[0] != 0.0) continue;  // the patches on the piston
-      for (int j = f.begin(1); j < f.end(1); ++j)
-        for (int i = f.begin(0); i < f.begin(0) + 2; ++i) {
-          const double x = g.x0[0] + (i - f.ng[0] + 0.5) * g.dx[0];
-          line = std::max(line, std::fabs(fine(lp, cons::density, 0, j, i) - (1.0 + x)));
-          parent = std::max(parent, std::fabs(fine(lp, cons::density, 0, j, i) - (1.0 + 0.5 * h)));
-        }
-    }
+    for_cells_beside_low_x(*up.mesh, [&](int lp, int j, int i, double x) {
+      line = std::max(line, std::fabs(fine(lp, cons::density, 0, j, i) - (1.0 + x)));
+      parent = std::max(parent, std::fabs(fine(lp, cons::density, 0, j, i) - (1.0 + 0.5 * h)));
+    });
     *off_line = max_over_ranks(line);
     *off_parent = max_over_ranks(parent);
   };
