@@ -205,14 +205,15 @@ TEST(CoarseFineOps, SmoothRangeKeepsCentralChildrenOnlyWhereTheStencilVariesLitt
   const std::vector<double> bounded = children(jump, 1, 1, 0, ProlongationSlope::limited, 0.0);
   for (int c = 0; c < 4; ++c) EXPECT_EQ(limited[c], bounded[c]);
   // Random stencils of positive values spanning at most the range: in 2D the children stay
-  // within 0.28 of the stencil's span W of it (W/8 per slope, W/32 for the cross term), in 3D
-  // 0.47 W, so they stay positive.
+  // within 9/32 of the stencil's span W of it (W/8 per slope, W/32 for the cross term; a
+  // stencil with the centre, its upper face neighbours and the like diagonals at the top and
+  // the rest at the bottom reaches it), in 3D 15/32 W, so they stay positive.
   std::mt19937 rng(3);
   for (int dim : {2, 3}) {
     std::uniform_real_distribution<double> value(1.0, 1.0 + range);
     Grid g(dim, 5);
     for (double& v : g.v) v = value(rng);
-    const double bound = dim == 2 ? 0.28 : 0.47;
+    const double bound = (dim == 2 ? 9.0 : 15.0) / 32 + 1e-12;
     double worst = 0;
     for (int k = 0; k < (dim >= 3 ? g.n : 1); ++k)
       for (int j = 0; j < g.n; ++j)

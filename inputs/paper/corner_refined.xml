@@ -8,7 +8,7 @@
      of even patches of at least 12 cells (500 = 4 x 125).
      Against the same deck uniform at 0.625 um (perf/RESULTS.md, "Tied species in the
      prolongation" and "Smooth ranges in the ghost prolongation"; 2 cores): 1.82 times fewer
-     cell-updates, about 145 s against 152 s; F(15 ns) 2.1 times the uniform run's (the
+     cell-updates, 144 s against 152 s; F(15 ns) 2.1 times the uniform run's (the
      uniform run at CFL 0.45 gives 2.9 times: F this early in ignition is that sensitive), the
      hottest HMX cell 4 % hotter, and the binder's peak temperature 4 % lower, not understood
      yet (docs/refinement.md, "Not built yet"). Take its F(t) as an order of magnitude.

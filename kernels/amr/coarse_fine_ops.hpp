@@ -19,12 +19,13 @@
 //   the whole stencil (face and diagonal neighbours) span at most smooth_range times their
 //   largest magnitude keeps its central children, unlimited. The bound above flattens the
 //   children near every smooth extremum, which cost the isentropic vortex crossing into a
-//   finer region its second order (orders 2.69, 1.74 from base 32 to 128); a jump that is a
-//   fixed fraction of the state is still limited at every resolution, while a smooth field's
-//   variation per cell falls below the threshold as the mesh is refined. The central
-//   children leave the stencil's range W by at most 0.28 W in 2D (W/8 per slope, W/32 for
-//   the cross term) and 0.47 W in 3D, so a positive variable stays positive for any
-//   smooth_range below 0.68 (the deck allows up to 0.5). A regrid's children (real cells) keep the strict bound.
+//   finer region its second order (orders 2.71, 1.86 from base 32 to 128); a smooth field's
+//   variation per cell falls below the threshold as the mesh is refined. The test is one of
+//   size, not of smoothness: a jump above the range is limited at every resolution, one
+//   below it (a weak shock) never is. The central children leave the stencil's span W by at
+//   most 9/32 W in 2D (W/8 per slope, W/32 for the cross term) and 15/32 W in 3D, so a
+//   positive variable stays positive for any smooth_range below 32/47 = 0.68 (the deck
+//   allows up to 0.5). A regrid's children (real cells) keep the strict bound.
 // - a state with species (prolong_state): the density and every partial density rho Y_i
 //   share one factor, the smallest of theirs. The central departures are linear in the
 //   coarse values, so the children's rho Y_i then sum to the child's rho whenever the coarse

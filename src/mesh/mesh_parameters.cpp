@@ -24,8 +24,9 @@ ListSpec mesh_parameters() {
       .real("prolongation_smooth_range", 0.05, "", "Refined meshes: the coarse-fine ghost cells are prolonged from "
             "their coarse neighbours with limited slopes (no new extrema), except where a variable varies over the "
             "coarse stencil by at most this fraction of its magnitude: there the children are the central, "
-            "unlimited ones, which keep smooth extrema second-order accurate (docs/refinement.md). 0: limited "
-            "everywhere. A regrid's new cells are always limited.", 0, 0.5);
+            "unlimited ones, which keep smooth extrema second-order accurate (docs/refinement.md). A jump below "
+            "the fraction (a weak shock) is then not limited either. 0: limited everywhere. A regrid's new cells "
+            "are always limited.", 0, 0.5);
   return s;
 }
 

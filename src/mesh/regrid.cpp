@@ -84,10 +84,16 @@ Real restricted_bits(const FineAt& at, int dim) {
 // The first variable of a pack's species (-1: none, or not a material's state).
 int species0_of(const RegridPack& p) { return p.ghosts ? p.ghosts->model.vars.species0 : -1; }
 
-// The parents' ghosts as the pack's solver fills them (its rule), or in the mesh's layout.
+// The parents' ghosts as the pack's solver fills them (its rule), or in the mesh's layout,
+// but with the strict limiter in the coarse-fine ghosts (no smooth range): the children are
+// bounded by their parents' stencils, ghosts included, and a regrid makes no new extrema.
 void fill_pack_ghosts(Mesh& mesh, const RegridPack& p) {
+  GhostMap& map = mesh.halo().map;
+  const Real smooth_range = map.prolongation_smooth_range;
+  map.prolongation_smooth_range = 0;
   if (p.ghosts) fill_material_ghosts(mesh.halo(), *p.pack, *p.ghosts);
   else exchange_halos(mesh.halo(), *p.pack);
+  map.prolongation_smooth_range = smooth_range;
 }
 
 // New patch `np` (leaf loc) of `out` from old data `in` on the old mesh (its ghosts filled).
