@@ -7,8 +7,8 @@
 //   (restriction of prolongation is the identity), also when the refined mesh's rank
 //   boundaries cut families in two (the regrid then first moves them onto one rank);
 // - refined children of a state with species keep their mass fractions summing to 1, and
-//   those beside a wall see the wall flip their own material's shear stresses, and those
-//   beside a piston their own material's inflow state.
+//   those beside a wall see the wall flip their own material's shear stresses, those beside
+//   a piston their own material's inflow state, and those beside a free surface its release.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -87,6 +87,30 @@ MaterialGhostFill rule_of_layout(const Mesh& mesh, const VarLayout& vars) {
   FluxModel model;
   model.vars = vars;
   return material_ghost_fill(mesh, model);
+}
+
+// A 2D mesh of 4 x 4 root patches (8 cells each: h = 1/32) with the sides x = 0 and x = 1
+// as `bc` makes them (periodic in y).
+std::unique_ptr<Mesh> mesh_walled_in_x(const BoundaryConditions& bc) {
+  return std::make_unique<Mesh>(unit_box(2, 4, 8), bc, world_rank(), world_size(), VarLayout(),
+                                ReplicatedForest(2, {4, 4, 1}, {false, true, true}, 2));
+}
+
+// A gas at rest on the mesh with rho = 1 + x and rho E = 2 in every interior cell.
+Pack5 gas_on_a_density_line(const Mesh& mesh) {
+  const PatchShape& s = mesh.shape();
+  Pack5 u = gas_pack(mesh);
+  auto q = Kokkos::create_mirror_view(u);
+  for (int lp = 0; lp < mesh.num_local(); ++lp) {
+    const PatchGeometry& g = mesh.geometry(lp);
+    for (int j = s.begin(1); j < s.end(1); ++j)
+      for (int i = s.begin(0); i < s.end(0); ++i) {
+        q(lp, cons::density, 0, j, i) = 1.0 + g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0];
+        q(lp, cons::energy, 0, j, i) = 2.0;
+      }
+  }
+  Kokkos::deep_copy(u, q);
+  return u;
 }
 
 std::unique_ptr<Mesh> root_mesh(int rank, int nranks) {
@@ -285,20 +309,8 @@ TEST(Regrid, ChildrenBesideAPistonSeeTheirMaterialsOwnInflowState) {
   bc.inflow_density[0] = 1.0 - 0.5 * h;
   bc.inflow_energy[0] = 2.0;
   auto children_at_the_piston = [&](bool zero_gradient_rule, double* off_line, double* off_parent) {
-    auto mesh = std::make_unique<Mesh>(unit_box(2, 4, 8), bc, world_rank(), world_size(), VarLayout(),
-                                       ReplicatedForest(2, {4, 4, 1}, {false, true, true}, 2));
-    const PatchShape& s = mesh->shape();
-    Pack5 u = gas_pack(*mesh);
-    auto q = Kokkos::create_mirror_view(u);
-    for (int lp = 0; lp < mesh->num_local(); ++lp) {
-      const PatchGeometry& g = mesh->geometry(lp);
-      for (int j = s.begin(1); j < s.end(1); ++j)
-        for (int i = s.begin(0); i < s.end(0); ++i) {
-          q(lp, cons::density, 0, j, i) = 1.0 + g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0];
-          q(lp, cons::energy, 0, j, i) = 2.0;
-        }
-    }
-    Kokkos::deep_copy(u, q);
+    auto mesh = mesh_walled_in_x(bc);
+    Pack5 u = gas_on_a_density_line(*mesh);
     MaterialGhostFill rule = rule_of_layout(*mesh, VarLayout());
     if (zero_gradient_rule) {
       rule.side_inflow = RealView1("zero_gradient_inflow", 12);  // density 0 on every side
@@ -320,6 +332,46 @@ TEST(Regrid, ChildrenBesideAPistonSeeTheirMaterialsOwnInflowState) {
   children_at_the_piston(true, &line, &parent);
   EXPECT_LT(parent, 1e-14) << "zero gradient: the wall cell is its stencil's least, its children flat";
   EXPECT_GT(line, 0.2 * h);
+}
+
+TEST(Regrid, ChildrenBesideAFreeSurfaceSeeItsReleasedGhosts) {
+  // A gas with rho = 1 + x, at rest with rho E = 2, and free surfaces at x = 0 and x = 1. The
+  // solver's ghost fill copies the wall cell and then releases the copy to zero traction
+  // (ghost/free_surface.hpp): for a gas rho - p / c^2 = rho (1 - 1 / gamma) is below rho / 2,
+  // so the ghost holds rho_w / 2 (FreeSurface.StrongReleaseIsBoundedAtHalfTheDensity). The
+  // regrid must prolong the wall cell (rho_w = 1 + h/2) from that ghost:
+  // - released: the central slope (rho_w + h - rho_w / 2) / 2 per cell would put the outer
+  //   child above its face neighbour 1 + 3h/2, so the Barth-Jespersen bound scales both
+  //   departures to exactly h: the children are rho_w - h and rho_w + h (within 1e-14);
+  // - not released (the copy is zero gradient): the wall cell is its stencil's least, so its
+  //   children are flat, each equal to rho_w.
+  const double h = 1.0 / 32, rho_w = 1.0 + 0.5 * h;
+  BoundaryConditions bc = periodic_everywhere();
+  bc.kind[0] = bc.kind[1] = BoundaryKind::free_surface;
+  auto worst_off = [&](bool released, double* off_released, double* off_parent) {
+    auto mesh = mesh_walled_in_x(bc);
+    Pack5 u = gas_on_a_density_line(*mesh);
+    MaterialGhostFill rule = rule_of_layout(*mesh, VarLayout());
+    EXPECT_TRUE(rule.free_surfaces) << "the rule of a mesh with free-surface sides releases them";
+    rule.free_surfaces = released;
+    RegridResult up = regrid(*mesh, std::vector<int>(mesh->num_local(), 1), {RegridPack{&u, ProlongationSlope::limited, rule}});
+    auto fine = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
+    double off_r = 0, off_p = 0;
+    for_cells_beside_low_x(*up.mesh, [&](int lp, int j, int i, double x) {  // the wall cell's two children
+      const double child = fine(lp, cons::density, 0, j, i);
+      off_r = std::max(off_r, std::fabs(child - (x < 0.5 * h ? rho_w - h : rho_w + h)));
+      off_p = std::max(off_p, std::fabs(child - rho_w));
+    });
+    *off_released = max_over_ranks(off_r);
+    *off_parent = max_over_ranks(off_p);
+  };
+  double off_released, off_parent;
+  worst_off(true, &off_released, &off_parent);
+  EXPECT_LT(off_released, 1e-14) << "the released ghost steepens the wall cell's slope to the bound";
+  EXPECT_GT(off_parent, 0.9 * h);
+  worst_off(false, &off_released, &off_parent);
+  EXPECT_LT(off_parent, 1e-14) << "unreleased: the copied ghost leaves the wall cell's children flat";
+  EXPECT_GT(off_released, 0.9 * h);
 }
 
 TEST(Regrid, BitFlagsAreCopiedToChildrenAndOredIntoParents) {
