@@ -8,7 +8,8 @@
 // field's gradient and a zero cross term (kernels/amr/coarse_fine_ops.hpp). Runs on 1 rank in the suites and on 2 in
 // mpi2.physics_tests; every rank's counts are summed onto rank 0, which prints. Last, the
 // same mesh redistributed over the ranks (mesh/pack_redistribution.hpp): the patches arrive
-// with their data, and the rebuilt halo plan fills the ghosts as exactly.
+// with their data, and the rebuilt halo plan fills the ghosts as exactly. A pack of bit flags
+// (the bond state) crosses coarse-fine faces as whole bits: ORed and copied.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -392,4 +393,86 @@ TEST(CoarseFineGhosts, ProlongedGhostsOfAReactingStateKeepTheirMassFractionsSumm
   untied.species0 = -1;
   EXPECT_LT(worst_prolonged(layout), 1e-14);
   EXPECT_GT(worst_prolonged(untied), 1e-4);
+}
+
+TEST(CoarseFineGhosts, BitFlagsAreOredAcrossAFinerFaceAndCopiedFromACoarserOne) {
+  // The ghost-fluid bond state (exchange_bit_flags): a pack of whole bits. On the three-level
+  // forest above, each finest-level cell (I, J) (spacing 1/128) holds a few sparse bits, and
+  // every interior cell of a coarser leaf the OR of the finest cells it covers. Then, exactly:
+  // - a ghost copied on its own level, or restricted from a finer neighbour (OR of the
+  //   children), holds the OR over its own cell;
+  // - a ghost prolonged from a coarser neighbour holds its parent's bits, the OR over the
+  //   parent's cell (bit flags are not interpolated).
+  // The same pack through exchange_halos (mean and central slopes) breaks both kinds (its
+  // copies alone stay whole): fractions.
+  const int rank = world_rank(), nranks = world_size();
+  Mesh mesh(unit_box(2, 4, 8), BoundaryConditions(), rank, nranks, VarLayout(),
+            refined_forest(2, 4, 0.25, 0.75, 0.5, 0.625));
+  const PatchShape& s = mesh.shape();
+  const int np = mesh.num_local(), finest = 128;
+  auto finest_bits = [](long I, long J) {
+    return (I * 7 + J * 13) % 11 < 3 ? 1L << ((I + 2 * J) % 3) : 0L;
+  };
+  // The OR over the finest cells of the cell of spacing h that contains (x, y).
+  auto bits_of_cell = [&](double x, double y, double h) {
+    const long per = std::lround(h * finest), i = long(std::floor(x / h)), j = long(std::floor(y / h));
+    long bits = 0;
+    for (long J = j * per; J < (j + 1) * per; ++J)
+      for (long I = i * per; I < (i + 1) * per; ++I) bits |= finest_bits(I, J);
+    return double(bits);
+  };
+  auto centre = [&](int lp, int j, int i, double* x, double* y) {
+    const PatchGeometry& g = mesh.geometry(lp);
+    *x = g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0];
+    *y = g.x0[1] + (j - s.ng[1] + 0.5) * g.dx[1];
+  };
+  auto p = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh.halo().map.prolongations);
+  std::vector<std::vector<bool>> prolonged(np, std::vector<bool>(s.total_cells(), false));
+  for (long n = 0; n < long(p.extent(0)); ++n) prolonged[p(n, prolong_col::dst_patch)][p(n, prolong_col::dst_cell)] = true;
+  struct Count {
+    long copied = 0, prolonged = 0, wrong_copied = 0, wrong_prolonged = 0;  // copied: or restricted
+  };
+  auto exchange_and_check = [&](bool as_bits) {
+    Pack5 bits("bond_bits", np, 1, 1, s.total(1), s.total(0));
+    auto h = Kokkos::create_mirror_view(bits);
+    for (int lp = 0; lp < np; ++lp)
+      for (int j = 0; j < s.total(1); ++j)
+        for (int i = 0; i < s.total(0); ++i) {
+          double x, y;
+          centre(lp, j, i, &x, &y);
+          const bool ghost = i < s.begin(0) || i >= s.end(0) || j < s.begin(1) || j >= s.end(1);
+          h(lp, 0, 0, j, i) = ghost ? -1.0 : bits_of_cell(x, y, mesh.geometry(lp).dx[0]);
+        }
+    Kokkos::deep_copy(bits, h);
+    if (as_bits) exchange_bit_flags(mesh.halo(), bits);
+    else exchange_halos(mesh.halo(), bits);
+    Kokkos::deep_copy(h, bits);
+    Count c;
+    for (int lp = 0; lp < np; ++lp)
+      for (int j = 0; j < s.total(1); ++j)
+        for (int i = 0; i < s.total(0); ++i) {
+          const bool ghost = i < s.begin(0) || i >= s.end(0) || j < s.begin(1) || j >= s.end(1);
+          double x, y;
+          centre(lp, j, i, &x, &y);
+          if (!ghost || x < 0 || x > 1 || y < 0 || y > 1) continue;  // outside: the outflow copy
+          const bool from_coarser = prolonged[lp][j * s.total(0) + i];
+          const double dx = mesh.geometry(lp).dx[0];
+          const double expected = bits_of_cell(x, y, from_coarser ? 2 * dx : dx);
+          ++(from_coarser ? c.prolonged : c.copied);
+          (from_coarser ? c.wrong_prolonged : c.wrong_copied) += h(lp, 0, 0, j, i) != expected;
+        }
+    return Count{sum_over_ranks(c.copied), sum_over_ranks(c.prolonged), sum_over_ranks(c.wrong_copied),
+                 sum_over_ranks(c.wrong_prolonged)};
+  };
+  expect_every_kind(mesh);  // restrictions on this rank, and on 2 ranks by the sender
+  const Count as_bits = exchange_and_check(true), as_field = exchange_and_check(false);
+  EXPECT_GT(as_bits.copied, 0);
+  EXPECT_GT(as_bits.prolonged, 0);
+  EXPECT_EQ(as_bits.wrong_copied, 0) << "of " << as_bits.copied << " copied or restricted ghosts";
+  EXPECT_EQ(as_bits.wrong_prolonged, 0) << "of " << as_bits.prolonged << " prolonged ghosts";
+  EXPECT_GT(as_field.wrong_copied, 0) << "a mean of the children should break the restricted bits";
+  EXPECT_GT(as_field.wrong_prolonged, as_bits.prolonged / 4) << "a central slope should break the prolonged bits";
+  if (world_rank() == 0)
+    std::printf("bits: %ld copied or restricted, %ld prolonged; as a field %ld and %ld wrong\n", as_bits.copied,
+                as_bits.prolonged, as_field.wrong_copied, as_field.wrong_prolonged);
 }

@@ -1,7 +1,8 @@
 // The two operators between a coarse cell and its 2^dim children, for the coarse-fine ghost
 // cells of a refined mesh (docs/refinement.md):
 // - restriction: a coarse value is the mean of its children (their volumes are equal, so this
-//   is the volume-weighted average, and it conserves mass, momentum and energy);
+//   is the volume-weighted average, and it conserves mass, momentum and energy); bit flags
+//   are ORed instead;
 // - prolongation: a child's value is the coarse value plus the slope along each axis times
 //   the child's offset (+-1/4 of a coarse cell), plus, unlimited, the cross term of each
 //   plane of two axes times the product of the offsets (+-1/16). Its children average back to
@@ -43,8 +44,8 @@
 namespace pbxshock {
 
 // bit_flags: a pack of bits stored as reals (the ghost-fluid bond state): a child copies its
-// parent, and a regrid's restriction ORs the children's bits (mesh/regrid.cpp), which a mean
-// would turn into fractions.
+// parent, and a restriction ORs the children's bits (restricted_bits below: a regrid's and the
+// coarse-fine ghosts' of exchange_bit_flags), which a mean would turn into fractions.
 enum class ProlongationSlope { limited, central, bit_flags };
 
 // What prolongation reads of one variable around a coarse cell: the cell, the sums of its
@@ -182,15 +183,33 @@ KOKKOS_INLINE_FUNCTION void prolong_state(const VarAt& at, int dim, int nv, int 
   else prolong_state_in<3>(at, nv, species0, cx, cy, cz, slope, store, smooth_range);
 }
 
-// The mean of the 2^dim fine cells at(i, j, k), i, j, k in {0, 1} (0 beyond dim).
-template <class FineAt>
-KOKKOS_INLINE_FUNCTION Real restricted_value(const FineAt& at, int dim) {
-  Real sum = 0;
+// Calls visit(i, j, k) for the 2^dim children of a coarse cell, i, j, k in {0, 1} (0 beyond
+// dim), k slowest; returns their count.
+template <class Visit>
+KOKKOS_INLINE_FUNCTION int for_each_child(int dim, const Visit& visit) {
   const int nk = dim >= 3 ? 2 : 1, nj = dim >= 2 ? 2 : 1;
   for (int k = 0; k < nk; ++k)
     for (int j = 0; j < nj; ++j)
-      for (int i = 0; i < 2; ++i) sum += at(i, j, k);
-  return sum / Real(2 * nj * nk);
+      for (int i = 0; i < 2; ++i) visit(i, j, k);
+  return 2 * nj * nk;
+}
+
+// The mean of the 2^dim fine cells at(i, j, k).
+template <class FineAt>
+KOKKOS_INLINE_FUNCTION Real restricted_value(const FineAt& at, int dim) {
+  Real sum = 0;
+  const int n = for_each_child(dim, [&](int i, int j, int k) { sum += at(i, j, k); });
+  return sum / Real(n);
+}
+
+// The bitwise OR of the 2^dim fine cells' bits at(i, j, k) (a pack of bit flags, such as the
+// ghost-fluid bond state: a coarse cell is unbonded for a pair where any of its children is;
+// a mean would give fractions of bits).
+template <class FineAt>
+KOKKOS_INLINE_FUNCTION Real restricted_bits(const FineAt& at, int dim) {
+  long bits = 0;
+  for_each_child(dim, [&](int i, int j, int k) { bits |= long(at(i, j, k)); });
+  return Real(bits);
 }
 
 }  // namespace pbxshock

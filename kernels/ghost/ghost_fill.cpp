@@ -57,16 +57,17 @@ KOKKOS_INLINE_FUNCTION void apply_boundary_ops(Real* q, long stride, int ops, in
   }
 }
 
-// The mean of the 2^dim cells of one variable whose lowest corner is at `first`, in a patch
-// whose rows hold nx cells and whose planes ny rows.
-KOKKOS_INLINE_FUNCTION Real restricted_at(const Real* first, int dim, long nx, long ny) {
-  return restricted_value([&](int i, int j, int k) { return first[(k * ny + j) * nx + i]; }, dim);
+// The mean (or, for bit flags, the OR) of the 2^dim cells of one variable whose lowest corner
+// is at `first`, in a patch whose rows hold nx cells and whose planes ny rows.
+KOKKOS_INLINE_FUNCTION Real restricted_at(const Real* first, int dim, long nx, long ny, bool bit_flags) {
+  auto at = [&](int i, int j, int k) { return first[(k * ny + j) * nx + i]; };
+  return bit_flags ? restricted_bits(at, dim) : restricted_value(at, dim);
 }
 
 }  // namespace
 
 void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& layout, const IntView1& only_patches,
-                 GhostLayers layers, const IntView1& deep_patches) {
+                 GhostLayers layers, const IntView1& deep_patches, PackValues values) {
   const IntView2 e = map.entries;
   const IntView1 receivers = only_patches, deep_receivers = deep_patches;
   const bool every_patch = receivers.data() == nullptr && deep_receivers.data() == nullptr;
@@ -82,6 +83,7 @@ void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& layout, c
   // A pack of scalar fields (levelsets: fewer components than a material state) is copied
   // even at walls and pistons: the momentum flips and the piston velocity are a state's.
   const bool state_ops = nv >= cons::count;
+  const bool bit_flags = values == PackValues::bit_flags;
   Real* data = u.data();
   Real* coarse = map.coarse_buffer.data();
   auto fill_entry = KOKKOS_LAMBDA(const long n) {
@@ -107,7 +109,7 @@ void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& layout, c
       for (int v = 0; v < nv; ++v) q[v * stride] = recv(slot + v);
     } else if (ops & ghost_op::restrict_source) {
       const Real* src = data + long(src_patch) * nv * ncell + e(n, ghost_col::src_cell);
-      for (int v = 0; v < nv; ++v) q[v * stride] = restricted_at(src + v * ncell, dim, nx, ny);
+      for (int v = 0; v < nv; ++v) q[v * stride] = restricted_at(src + v * ncell, dim, nx, ny, bit_flags);
     } else {
       const long src = long(src_patch) * nv * ncell + e(n, ghost_col::src_cell);
       for (int v = 0; v < nv; ++v) q[v * stride] = data[src + v * ncell];
@@ -126,7 +128,9 @@ void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& layout, c
   if (nprolong == 0) return;
   const IntView2 p = map.prolongations;
   const long stencil_prolongations = map.stencil_prolongations;
-  const ProlongationSlope slope = state_ops ? ProlongationSlope::limited : ProlongationSlope::central;
+  const ProlongationSlope slope = bit_flags   ? ProlongationSlope::bit_flags
+                                  : state_ops ? ProlongationSlope::limited
+                                              : ProlongationSlope::central;
   const int species0 = state_ops ? vars.species0 : -1;  // rho and rho Y_i share one limiter factor
   const Real smooth_range = map.prolongation_smooth_range;
   par_for_1d("prolong_ghosts", nprolong, KOKKOS_LAMBDA(const long n) {
@@ -165,7 +169,8 @@ void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& layout, c
   });
 }
 
-void pack_halo_sends(const IntView2& send_entries, const Pack5& u, const RealView1& send_buffer) {
+void pack_halo_sends(const IntView2& send_entries, const Pack5& u, const RealView1& send_buffer, PackValues values) {
+  const bool bit_flags = values == PackValues::bit_flags;
   const int nv = int(u.extent(1));
   const long nx = long(u.extent(4)), ny = long(u.extent(3));
   const long ncell = long(u.extent(2)) * ny * nx;
@@ -174,7 +179,7 @@ void pack_halo_sends(const IntView2& send_entries, const Pack5& u, const RealVie
   par_for_1d("pack_halo_sends", long(send_entries.extent(0)), KOKKOS_LAMBDA(const long n) {
     const Real* src = data + long(send_entries(n, 0)) * nv * ncell + send_entries(n, 1);
     if (send_entries(n, 2)) {
-      for (int v = 0; v < nv; ++v) send_buffer(n * nv + v) = restricted_at(src + v * ncell, dim, nx, ny);
+      for (int v = 0; v < nv; ++v) send_buffer(n * nv + v) = restricted_at(src + v * ncell, dim, nx, ny, bit_flags);
     } else {
       for (int v = 0; v < nv; ++v) send_buffer(n * nv + v) = src[v * ncell];
     }

@@ -23,7 +23,7 @@ constexpr int piston_mask = 7 << piston_shift;
 constexpr int free_surface_shift = 6;
 constexpr int free_surface_mask = 7 << free_surface_shift;
 // Bit 9: the source is the mean of the 2^dim finer cells whose lowest corner is src_cell
-// (fine-to-coarse restriction; a remote source was restricted by its sender).
+// (fine-to-coarse restriction, an OR for bit flags; a remote source was restricted by its sender).
 constexpr int restrict_source = 1 << 9;
 // Bit 10: the destination is slot dst_cell of the coarse buffer, not a cell of the pack.
 constexpr int to_coarse_buffer = 1 << 10;
@@ -97,22 +97,31 @@ struct GhostMap {
   }
 };
 
+// What a pack's values are, which decides how they cross a coarse-fine face.
+enum class PackValues {
+  continuous,  // restricted by the mean, prolonged by a slope (below)
+  bit_flags,   // integers of bits (the ghost-fluid bond state): restricted by OR, prolonged by copying
+};
+
 // Fills every ghost cell of `u` (patch, var, k, j, i) from the map (after any receive): the
 // entries (copies, restrictions, boundaries; the coarse buffer), then the prolongations.
 // A state pack's prolongation is limited; a pack of scalar fields (levelsets, fewer
 // variables than a state) takes the central slope, unlimited, which keeps a signed distance
-// smooth (coarse_fine_ops.hpp).
+// smooth (coarse_fine_ops.hpp); a pack of bit flags copies its parent.
 // vars: the pack's layout, whose shear stresses a wall flips. only_patches, when given: per
 // local patch, nonzero where its ghost cells are to be filled; the others are left as they are.
 // layers: GhostLayers::stencil leaves the deeper layers as they are. deep_patches, when given
 // (per local patch, nonzero to fill): the layers beyond the stencil are filled only there
 // (and only where only_patches allows).
 void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& vars, const IntView1& only_patches = IntView1(),
-                 GhostLayers layers = GhostLayers::all, const IntView1& deep_patches = IntView1());
+                 GhostLayers layers = GhostLayers::all, const IntView1& deep_patches = IntView1(),
+                 PackValues values = PackValues::continuous);
 
 // Copies the cells other ranks need into `send_buffer`: send_entries is (n, 3) with the local
 // source patch, flat cell and whether to send the restriction of the 2^dim cells from there
-// (nonzero) instead; nvar consecutive values per entry.
-void pack_halo_sends(const IntView2& send_entries, const Pack5& u, const RealView1& send_buffer);
+// (nonzero) instead (the OR of their bits for PackValues::bit_flags); nvar consecutive values
+// per entry.
+void pack_halo_sends(const IntView2& send_entries, const Pack5& u, const RealView1& send_buffer,
+                     PackValues values = PackValues::continuous);
 
 }  // namespace pbxshock

@@ -20,5 +20,9 @@ void exchange_halos(HaloPlan& plan, const Pack5& u, GhostLayers layers = GhostLa
 // beyond those only on its patches (fill_ghosts, ghost/ghost_map.hpp).
 void exchange_halos(HaloPlan& plan, const Pack5& u, const VarLayout& vars, const IntView1& only_patches = IntView1(),
                     GhostLayers layers = GhostLayers::all, const IntView1& deep_patches = IntView1());
+// The same for a pack of bit flags (fewer variables than a state: the ghost-fluid bond state):
+// copied at walls and pistons, and across a coarse-fine face restricted by OR and prolonged by
+// copying the parent, so that every ghost holds whole bits.
+void exchange_bit_flags(HaloPlan& plan, const Pack5& u);
 
 }  // namespace pbxshock

@@ -69,18 +69,6 @@ std::vector<int> built_partition(const std::vector<int>& aligned, const std::vec
   return built;
 }
 
-// The bitwise OR of the 2^dim fine cells' bits at(i, j, k) (a pack of bit flags: a cell of
-// the coarse leaf is unbonded for a pair where any of its children is).
-template <class FineAt>
-Real restricted_bits(const FineAt& at, int dim) {
-  long bits = 0;
-  const int nk = dim >= 3 ? 2 : 1, nj = dim >= 2 ? 2 : 1;
-  for (int k = 0; k < nk; ++k)
-    for (int j = 0; j < nj; ++j)
-      for (int i = 0; i < 2; ++i) bits |= long(at(i, j, k));
-  return Real(bits);
-}
-
 // The first variable of a pack's species (-1: none, or not a material's state).
 int species0_of(const RegridPack& p) { return p.ghosts ? p.ghosts->model.vars.species0 : -1; }
 
@@ -92,6 +80,7 @@ void fill_pack_ghosts(Mesh& mesh, const RegridPack& p) {
   const Real smooth_range = map.prolongation_smooth_range;
   map.prolongation_smooth_range = 0;
   if (p.ghosts) fill_material_ghosts(mesh.halo(), *p.pack, *p.ghosts);
+  else if (p.slope == ProlongationSlope::bit_flags) exchange_bit_flags(mesh.halo(), *p.pack);
   else exchange_halos(mesh.halo(), *p.pack);
   map.prolongation_smooth_range = smooth_range;
 }

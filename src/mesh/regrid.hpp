@@ -25,8 +25,8 @@ struct RegridPack {
   // A material's state: the rule its solver fills its ghosts by (its own layout, so a wall
   // flips its shear stresses; its own piston inflow; its free-surface release). The parents'
   // ghost cells are filled by it before they are prolonged, and its rho and rho Y_i share a
-  // limiter factor. Without one (a levelset, the bond bits) the mesh's halo layout fills
-  // them, as for a gas.
+  // limiter factor. Without one the mesh's halo layout fills them, as for a gas (a levelset),
+  // or exchange_bit_flags (the bond bits, slope bit_flags).
   std::optional<MaterialGhostFill> ghosts = std::nullopt;
 };
 

@@ -173,7 +173,7 @@ void GhostFluidSolver::close_interfaces() {
   const PatchShape& s = mesh_.shape();
   const Real reach = interface_reach();
   if (any_bond_) {
-    exchange_halos(mesh_.halo(), laws_.state);
+    exchange_bit_flags(mesh_.halo(), laws_.state);
     Kokkos::deep_copy(state_before_, laws_.state);
     carry_interface_state(s, mesh_.dx(), levelsets_.phi(), count(), laws_, reach, state_before_);
   }
