@@ -121,8 +121,12 @@ int run(int argc, char** argv, int rank, int nranks) {
   } catch (const InputError&) {
     throw;
   } catch (const CollectiveRunError& e) {
-    // Every rank has the same message: print it once and finish MPI cleanly.
+    // Every rank has the same message: print it once and finish MPI cleanly. The barrier holds
+    // the other ranks until rank 0 has written it: mpirun aborts the job when the first rank
+    // exits with a nonzero code, and a rank 0 killed before printing loses the message (a CI
+    // run of mpi2.bad_state_exits_3 once came back without it; not reproduced since).
     if (rank == 0) std::cerr << "pbxshock: run failed: " << e.what() << std::endl;
+    if (nranks > 1) MPI_Barrier(MPI_COMM_WORLD);
     code = exit_run_error;
   } catch (const std::exception& e) {
     // A run error may strike one rank only (a bad cell, a failed write): say it and stop all.

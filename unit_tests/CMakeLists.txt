@@ -171,7 +171,7 @@ add_test(NAME run.bad_state_exits_3 COMMAND bash -c
   "out=$($<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_BINARY_DIR}/vacuum_1.xml 2>&1); code=$?; echo \"$out\" | tail -3; [ $code -eq 3 ] && [ $(echo \"$out\" | grep -c 'run failed: non-physical state in patch .* cell (.*) at x=.*that state is in') -eq 1 ] && [ -f ${CMAKE_CURRENT_BINARY_DIR}/vacuum_1/fields_000001.h5 ]")
 set_tests_properties(run.bad_state_exits_3 PROPERTIES TIMEOUT 60 ENVIRONMENT "${PBX_TEST_ENV}")
 add_test(NAME mpi2.bad_state_exits_3 COMMAND bash -c
-  "out=$(${PBX_MPIEXEC} ${PBX_MPI_FLAGS_TEXT} $<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_BINARY_DIR}/vacuum_2.xml 2>&1); code=$?; echo \"$out\" | tail -3; [ $code -eq 3 ] && [ $(echo \"$out\" | grep -c 'run failed: non-physical state in patch .* (found on rank') -eq 1 ] && [ -f ${CMAKE_CURRENT_BINARY_DIR}/vacuum_2/fields_000001.h5 ]")
+  "out=$(${PBX_MPIEXEC} ${PBX_MPI_FLAGS_TEXT} $<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_BINARY_DIR}/vacuum_2.xml 2>&1); code=$?; echo \"exit code $code\"; echo \"$out\" | grep -E 'pbxshock|Process name|Exit code'; [ $code -eq 3 ] && [ $(echo \"$out\" | grep -c 'run failed: non-physical state in patch .* (found on rank') -eq 1 ] && [ -f ${CMAKE_CURRENT_BINARY_DIR}/vacuum_2/fields_000001.h5 ]")
 set_tests_properties(mpi2.bad_state_exits_3 PROPERTIES TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1" PROCESSORS 2)
 # The same vacuum-forming deck with the positivity limiter switched back on (a command-line
 # override): it finishes, with positive density and pressure everywhere.
