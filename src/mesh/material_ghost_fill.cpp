@@ -2,6 +2,7 @@
 // and with its inflow states, then the free-surface release with its EOS.
 #include "mesh/material_ghost_fill.hpp"
 
+#include "core/scoped_assignment.hpp"
 #include "ghost/free_surface_ghosts.hpp"
 #include "mesh/halo_plan.hpp"
 
@@ -16,15 +17,12 @@ MaterialGhostFill material_ghost_fill(const Mesh& mesh, const FluxModel& model) 
 
 void fill_material_ghosts(HaloPlan& plan, const Pack5& u, const MaterialGhostFill& rule, const IntView1& only_patches,
                           GhostLayers layers, const IntView1& deep_patches) {
-  // The mesh's inflow is put back even when the exchange throws (the plan is shared).
-  struct RestoreInflow {
-    GhostMap& map;
-    RealView1 inflow;
-    ~RestoreInflow() { map.side_inflow = inflow; }
-  } restore{plan.map, plan.map.side_inflow};
-  if (rule.side_inflow.data()) plan.map.side_inflow = rule.side_inflow;
-  exchange_halos(plan, u, rule.model.vars, only_patches, layers, deep_patches);
-  plan.map.side_inflow = restore.inflow;
+  {
+    // The material's inflow states for this exchange; the mesh's are put back after it, even
+    // when it throws (the plan is shared).
+    const ScopedAssignment inflow(plan.map.side_inflow, rule.side_inflow.data() ? rule.side_inflow : plan.map.side_inflow);
+    exchange_halos(plan, u, rule.model.vars, only_patches, layers, deep_patches);
+  }
   if (rule.free_surfaces) apply_free_surface_ghosts(plan.map, rule.model, u, layers);
 }
 

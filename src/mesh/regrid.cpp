@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/scoped_assignment.hpp"
 #include "mesh/halo_plan.hpp"
 #include "mesh/pack_redistribution.hpp"
 #include "mesh/weighted_partition.hpp"
@@ -76,13 +77,10 @@ int species0_of(const RegridPack& p) { return p.ghosts ? p.ghosts->model.vars.sp
 // but with the strict limiter in the coarse-fine ghosts (no smooth range): the children are
 // bounded by their parents' stencils, ghosts included, and a regrid makes no new extrema.
 void fill_pack_ghosts(Mesh& mesh, const RegridPack& p) {
-  GhostMap& map = mesh.halo().map;
-  const Real smooth_range = map.prolongation_smooth_range;
-  map.prolongation_smooth_range = 0;
+  const ScopedAssignment strict(mesh.halo().map.prolongation_smooth_range, Real(0));
   if (p.ghosts) fill_material_ghosts(mesh.halo(), *p.pack, *p.ghosts);
   else if (p.slope == ProlongationSlope::bit_flags) exchange_bit_flags(mesh.halo(), *p.pack);
   else exchange_halos(mesh.halo(), *p.pack);
-  map.prolongation_smooth_range = smooth_range;
 }
 
 // New patch `np` (leaf loc) of `out` from old data `in` on the old mesh (its ghosts filled).
