@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "ic/set_initial_state.hpp"
+#include "mesh/cell_centres_of.hpp"
 #include "mesh/halo_plan.hpp"
 #include "solver/hydro_solver.hpp"
 
@@ -61,12 +62,7 @@ inline Problem problem_on_mesh(std::unique_ptr<pbxshock::Mesh> mesh, const pbxsh
   scheme.positivity_limiter = limiter;
   scheme.characteristic = characteristic;
   pr.solver = std::make_unique<HydroSolver>(*pr.mesh, pr.material, scheme, 0.5);
-  RealView2 x0("x0", pr.mesh->num_local(), 3);
-  auto h = Kokkos::create_mirror_view(x0);
-  for (int lp = 0; lp < pr.mesh->num_local(); ++lp)
-    for (int d = 0; d < 3; ++d) h(lp, d) = pr.mesh->geometry(lp).x0[d];
-  Kokkos::deep_copy(x0, h);
-  set_initial_state(ic, pr.material, pr.mesh->shape(), x0, pr.mesh->dx(), pr.solver->conserved());
+  set_initial_state(ic, pr.material, pr.mesh->shape(), cell_centres_of(*pr.mesh), pr.solver->conserved());
   pr.solver->fill_ghosts(pr.solver->conserved());
   Kokkos::fence();
   return pr;

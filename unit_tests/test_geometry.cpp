@@ -238,25 +238,29 @@ TEST(Geometry, DeviceFillEqualsTheHostEvaluation) {
   shape.n[0] = 16; shape.n[1] = 8; shape.n[2] = 1;
   shape.ng[0] = 3; shape.ng[1] = 3; shape.ng[2] = 0;
   const int np = 4;
-  RealView2 x0("x0", np, 3), dx("dx", np, 3);
-  auto hx0 = Kokkos::create_mirror_view(x0);
-  auto hdx = Kokkos::create_mirror_view(dx);
+  // Patches of 16 x 8 cells of 1.25 um from the cell (48, 32) of a mesh whose lower bound is
+  // the origin: x from 60 um, y from 40 um.
+  CellCentres centres;
+  centres.first_cell = RealView2("first_cell", np, 3);
+  centres.dx = RealView2("dx", np, 3);
+  auto hfirst = Kokkos::create_mirror_view(centres.first_cell);
+  auto hdx = Kokkos::create_mirror_view(centres.dx);
   for (int p = 0; p < np; ++p) {
-    hx0(p, 0) = 60 * um + 16 * 1.25 * um * (p % 2);
-    hx0(p, 1) = 40 * um + 8 * 1.25 * um * (p / 2);
-    hx0(p, 2) = 0;
+    hfirst(p, 0) = 48 + 16 * (p % 2);
+    hfirst(p, 1) = 32 + 8 * (p / 2);
+    hfirst(p, 2) = 0;
     for (int d = 0; d < 3; ++d) hdx(p, d) = 1.25 * um;
   }
-  Kokkos::deep_copy(x0, hx0);
-  Kokkos::deep_copy(dx, hdx);
+  Kokkos::deep_copy(centres.first_cell, hfirst);
+  Kokkos::deep_copy(centres.dx, hdx);
   Pack5 phi("phi", np, 2, 1, shape.total(1), shape.total(0));
-  fill_signed_distance(to_device(crystal), shape, x0, dx, phi, 1);
+  fill_signed_distance(to_device(crystal), shape, centres, phi, 1);
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), phi);
   int positive = 0, negative = 0;
   for (int p = 0; p < np; ++p)
     for (int j = 0; j < shape.total(1); ++j)
       for (int i = 0; i < shape.total(0); ++i) {
-        const double x = hx0(p, 0) + (i - 3 + 0.5) * hdx(p, 0), y = hx0(p, 1) + (j - 3 + 0.5) * hdx(p, 1);
+        const double x = cell_centre(0, hfirst(p, 0), i - 3, hdx(p, 0)), y = cell_centre(0, hfirst(p, 1), j - 3, hdx(p, 1));
         ASSERT_EQ(h(p, 1, 0, j, i), crystal.signed_distance(x, y));
         ASSERT_EQ(h(p, 0, 0, j, i), 0.0);  // the other component untouched
         (h(p, 1, 0, j, i) > 0 ? positive : negative)++;

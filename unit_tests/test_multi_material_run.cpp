@@ -17,6 +17,7 @@
 #include "input/deck_overrides.hpp"
 #include "run/multi_material_run.hpp"
 #include "run_helpers.hpp"
+#include "sanitizer_skip.hpp"
 #include "test_paths.hpp"
 #include "three_phase_deck.hpp"
 
@@ -262,6 +263,53 @@ TEST(MultiMaterialRun, ShippedCornerDeckRunsOnACoarseMesh) {
     const auto rows = testing_helpers::csv_rows(test_output_path("corner_coarse/probe_centreline.csv"));
     EXPECT_GT(rows.size(), 60u);
   }
+}
+
+namespace {
+// Every dumped dataset of a uniform 2D mesh on the global grid of its cells, (dataset, j, i)
+// flattened, gathered from every rank (each cell is written by the one rank holding it, the
+// others add zeros).
+std::vector<double> global_datasets(pbxshock::Simulation& sim, int nx, int ny) {
+  const auto fields = sim.model().compute_output_fields();
+  std::vector<double> local(fields.size() * nx * ny, 0.0), global(local.size());
+  const auto& s = sim.mesh().shape();
+  for (size_t n = 0; n < fields.size(); ++n) {
+    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fields[n].pack);
+    for (int p = 0; p < sim.mesh().num_local(); ++p) {
+      const auto& g = sim.mesh().geometry(p);
+      for (int j = 0; j < s.n[1]; ++j)
+        for (int i = 0; i < s.n[0]; ++i) {
+          const long gi = long(g.first_cell[0]) + i, gj = long(g.first_cell[1]) + j;
+          local[(n * ny + gj) * nx + gi] = h(p, fields[n].var, 0, j + s.ng[1], i + s.ng[0]);
+        }
+    }
+  }
+  MPI_Allreduce(local.data(), global.data(), int(local.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return global;
+}
+}  // namespace
+
+// How the mesh is cut into patches must not change a result. The corner deck's 45-degree notch
+// walls pass exactly through a diagonal of cell centres (apex on a cell corner), where each
+// levelset is 0 up to round-off: with centres placed from each patch's rounded lower corner,
+// patches of 10 x 10 and 20 x 12 put cells there in different materials (on the deck's 0.625
+// um mesh, 21 cells; the runs' hottest binder cells then differed by 5 % at 15 ns). Centres
+// from global cell indices (core/cell_centres.hpp) make the two runs equal bit for bit.
+TEST(MultiMaterialRun, ResultsDoNotDependOnHowTheMeshIsCutIntoPatches) {
+  PBX_SKIP_UNDER_ASAN("two corner runs (7 s in the OpenMP build); a property of the arithmetic, not of memory");
+  auto run = [](const std::string& out, int patch_x, int patch_y) {
+    return run_shipped_deck("inputs/paper/corner.xml", out,
+                            {"Mesh/cells_x=100", "Mesh/cells_y=60", "Mesh/patch_cells_x=" + std::to_string(patch_x),
+                             "Mesh/patch_cells_y=" + std::to_string(patch_y), "Probes/centreline/points=60"});
+  };
+  auto squares = run("corner_patches_10x10", 10, 10);
+  auto oblongs = run("corner_patches_20x12", 20, 12);
+  ASSERT_EQ(squares->clock().step, oblongs->clock().step);
+  const std::vector<double> a = global_datasets(*squares, 100, 60), b = global_datasets(*oblongs, 100, 60);
+  ASSERT_EQ(a.size(), b.size());
+  long differ = 0;
+  for (size_t n = 0; n < a.size(); ++n) differ += !(a[n] == b[n]) && !(std::isnan(a[n]) && std::isnan(b[n]));
+  EXPECT_EQ(differ, 0) << "values differing, of " << a.size();
 }
 
 TEST(MultiMaterialRun, ShippedRefinedCornerDeckKeepsTheInterfacesOnTheFinestLevel) {

@@ -1,6 +1,7 @@
 // The index shape shared by every patch of a mesh: interior cells per direction and ghost
 // layers per direction (zero in directions the run does not use, so nk = 1 in 2D).
 #pragma once
+#include "core/cell_centres.hpp"
 #include "core/par_for.hpp"
 #include "core/types.hpp"
 
@@ -19,10 +20,15 @@ struct PatchShape {
   KOKKOS_INLINE_FUNCTION int end(int d) const { return ng[d] + n[d]; }
 };
 
-// Geometry of one patch: lower corner of its interior and the cell size.
+// Geometry of one patch: lower corner of its interior (for outputs), the cell size, and what
+// places its cell centres independently of the patch layout (core/cell_centres.hpp).
 struct PatchGeometry {
   Real x0[3] = {0, 0, 0};
   Real dx[3] = {1, 1, 1};
+  Real lo[3] = {0, 0, 0};          // the domain's lower bound
+  Real first_cell[3] = {0, 0, 0};  // global index, on the patch's level, of its first interior cell
+  // The centre along d of interior cell idx (0-based).
+  Real centre(int d, int idx) const { return cell_centre(lo[d], first_cell[d], idx, dx[d]); }
 };
 
 // The interior cells of all np patches.

@@ -7,13 +7,13 @@
 namespace pbxshock {
 
 void set_initial_state(const InitialCondition& ic, const MaterialModel& m, const PatchShape& shape,
-                       const RealView2& x0, const RealView2& dx, const Pack5& u) {
+                       const CellCentres& centres, const Pack5& u) {
   const VarLayout v = m.vars;
   const int ng0 = shape.ng[0], ng1 = shape.ng[1], ng2 = shape.ng[2];
   par_for("set_initial_state", interior_box(int(u.extent(0)), shape), KOKKOS_LAMBDA(int p, int k, int j, int i) {
     const int idx[3] = {i - ng0, j - ng1, k - ng2};
     Real x[3];
-    for (int d = 0; d < 3; ++d) x[d] = x0(p, d) + (idx[d] + 0.5) * dx(p, d);
+    for (int d = 0; d < 3; ++d) x[d] = centres.at(p, d, idx[d]);
     Real q[max_flux_variables];
     initial_conserved(m, initial_state(ic, x), q);
     for (int n = 0; n < v.nvar; ++n) u(p, n, k, j, i) = q[n];

@@ -31,8 +31,7 @@ KOKKOS_INLINE_FUNCTION void initial_conserved(const MaterialModel& m, const Flow
   if (m.vars.has_species()) q[m.vars.species0] = s.rho;
 }
 
-// x0 is (patch, dir): lower corner of each patch's interior; dx is (patch, dir).
 void set_initial_state(const InitialCondition& ic, const MaterialModel& m, const PatchShape& shape,
-                       const RealView2& x0, const RealView2& dx, const Pack5& u);
+                       const CellCentres& centres, const Pack5& u);
 
 }  // namespace pbxshock

@@ -5,8 +5,8 @@
 
 namespace pbxshock {
 
-void fill_signed_distance(const DeviceShape& s, const PatchShape& shape, const RealView2& x0, const RealView2& dx,
-                          const Pack5& phi, int component) {
+void fill_signed_distance(const DeviceShape& s, const PatchShape& shape, const CellCentres& centres, const Pack5& phi,
+                          int component) {
   const auto ops = s.ops;
   const auto vx = s.vx, vy = s.vy;
   const auto pieces = s.pieces;
@@ -14,8 +14,8 @@ void fill_signed_distance(const DeviceShape& s, const PatchShape& shape, const R
   const int ng0 = shape.ng[0], ng1 = shape.ng[1];
   const IndexBox all{int(phi.extent(0)), 0, shape.total(2), 0, shape.total(1), 0, shape.total(0), IntView1()};
   par_for("fill_signed_distance", all, KOKKOS_LAMBDA(int p, int k, int j, int i) {
-    const Real x = x0(p, 0) + (i - ng0 + 0.5) * dx(p, 0);
-    const Real y = x0(p, 1) + (j - ng1 + 0.5) * dx(p, 1);
+    const Real x = centres.at(p, 0, i - ng0);
+    const Real y = centres.at(p, 1, j - ng1);
     phi(p, component, k, j, i) = signed_distance_at(ops.data(), n_ops, vx.data(), vy.data(), pieces.data(), n_pieces, x, y);
   });
 }

@@ -14,8 +14,7 @@ struct DeviceShape {
   Kokkos::View<BoundaryPiece*, Layout, MemSpace> pieces;
 };
 
-// x0 is (patch, dir): lower corner of each patch's interior; dx is (patch, dir).
-void fill_signed_distance(const DeviceShape& s, const PatchShape& shape, const RealView2& x0, const RealView2& dx,
-                          const Pack5& phi, int component);
+void fill_signed_distance(const DeviceShape& s, const PatchShape& shape, const CellCentres& centres, const Pack5& phi,
+                          int component);
 
 }  // namespace pbxshock

@@ -105,7 +105,9 @@ void Mesh::build_local_patches() {
     for (int d = 0; d < 3; ++d) {
       const long level_cells = tree_.patches_at_level(loc.level)[d] * shape_.n[d];
       g.dx[d] = (spec_.hi[d] - spec_.lo[d]) / double(level_cells);
-      g.x0[d] = spec_.lo[d] + loc.lx[d] * shape_.n[d] * g.dx[d];
+      g.lo[d] = spec_.lo[d];
+      g.first_cell[d] = double(long(loc.lx[d]) * shape_.n[d]);
+      g.x0[d] = g.lo[d] + g.first_cell[d] * g.dx[d];  // for outputs; centres: PatchGeometry::centre
       hdx(lp, d) = g.dx[d];
       if (d < spec_.dim) vol *= g.dx[d];
     }

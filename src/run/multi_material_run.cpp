@@ -12,7 +12,7 @@
 #include "ic/set_initial_state.hpp"
 #include "levelset/non_penetration.hpp"
 #include "mesh/halo_plan.hpp"
-#include "mesh/patch_corners.hpp"
+#include "mesh/cell_centres_of.hpp"
 #include "mesh/patch_costs.hpp"
 #include "reduce/reaction_totals.hpp"
 #include "reduce/totals.hpp"
@@ -97,13 +97,13 @@ MultiMaterialRun::MultiMaterialRun(const RunConfig& config, Mesh& mesh) : config
 }
 
 void MultiMaterialRun::set_initial_state() {
-  const RealView2 x0 = patch_corners(mesh_);
+  const CellCentres centres = cell_centres_of(mesh_);
   const MeshSpec& spec = mesh_.spec();
   const Real lo[2] = {Real(spec.lo[0]), Real(spec.lo[1])}, hi[2] = {Real(spec.hi[0]), Real(spec.hi[1])};
   auto& levelsets = solver_->levelsets();
   for (int m = 0; m < solver_->count(); ++m) {
     const MaterialSetup& mat = config_.materials[m];
-    pbxshock::set_initial_state(mat.initial, mat.model, mesh_.shape(), x0, mesh_.dx(), solver_->conserved(m));
+    pbxshock::set_initial_state(mat.initial, mat.model, mesh_.shape(), centres, solver_->conserved(m));
     levelsets.fill(m, to_device(shape_levelset(config_.geometry, mat.region, lo, hi)));
   }
   // The material listed first keeps an overlap; the cut levelsets become signed distances again.

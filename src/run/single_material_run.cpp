@@ -8,7 +8,7 @@
 #include "ic/set_initial_state.hpp"
 #include "reduce/reaction_totals.hpp"
 #include "reduce/totals.hpp"
-#include "mesh/patch_corners.hpp"
+#include "mesh/cell_centres_of.hpp"
 #include "mesh/patch_costs.hpp"
 
 namespace pbxshock {
@@ -23,7 +23,7 @@ SingleMaterialRun::SingleMaterialRun(const RunConfig& config, Mesh& mesh)
 }
 
 void SingleMaterialRun::set_initial_state() {
-  pbxshock::set_initial_state(config_.initial, config_.material, mesh_.shape(), patch_corners(mesh_), mesh_.dx(), solver_.conserved());
+  pbxshock::set_initial_state(config_.initial, config_.material, mesh_.shape(), cell_centres_of(mesh_), solver_.conserved());
 }
 
 std::vector<PackField> SingleMaterialRun::compute_output_fields() {

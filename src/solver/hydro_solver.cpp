@@ -187,7 +187,7 @@ std::string HydroSolver::cell_location(int p, int k, int j, int i) const {
   const auto& g = mesh_.geometry(p);
   std::ostringstream o;
   o << "patch " << mesh_.local_gids()[p] << " cell (" << i - s.ng[0] << "," << j - s.ng[1] << "," << k - s.ng[2]
-    << ") at x=(" << g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0] << ", " << g.x0[1] + (j - s.ng[1] + 0.5) * g.dx[1] << ") m";
+    << ") at x=(" << g.centre(0, i - s.ng[0]) << ", " << g.centre(1, j - s.ng[1]) << ") m";
   return o.str();
 }
 

@@ -7,7 +7,7 @@
 #include "levelset/material_patches.hpp"
 #include "levelset/reinitialization.hpp"
 #include "mesh/halo_plan.hpp"
-#include "mesh/patch_corners.hpp"
+#include "mesh/cell_centres_of.hpp"
 #include "update/rk3_stage.hpp"
 
 namespace pbxshock {
@@ -23,7 +23,7 @@ LevelsetTransport::LevelsetTransport(Mesh& mesh, int count, const LevelsetSettin
   distance0_ = alloc("levelset_distance_estimate");
   near_ = IntView1("levelset_patch_near_contour", np);
   near_ids_ = IntView1("levelset_patches_near_contour", np);
-  x0_ = patch_corners(mesh);
+  centres_ = cell_centres_of(mesh);
   // The finest spacing of the tree, the same on every rank (a rank's own patches may all be
   // coarser, or none): the band is measured in the cells where the interfaces lie.
   h_ = Real(mesh.finest_spacing());
@@ -33,7 +33,7 @@ LevelsetTransport::LevelsetTransport(Mesh& mesh, int count, const LevelsetSettin
 void LevelsetTransport::fill_ghosts(GhostLayers layers) { exchange_halos(mesh_.halo(), phi_, layers); }
 
 void LevelsetTransport::fill(int component, const DeviceShape& shape) {
-  fill_signed_distance(shape, mesh_.shape(), x0_, mesh_.dx(), phi_, component);
+  fill_signed_distance(shape, mesh_.shape(), centres_, phi_, component);
   clamp_outside_band(mesh_.shape(), phi_, component, band_);
   fill_ghosts();
 }

@@ -45,7 +45,7 @@ class LevelsetTransport {
   Mesh& mesh_;
   LevelsetSettings settings_;
   Real band_, h_;
-  RealView2 x0_;
+  CellCentres centres_;
   Pack5 phi_, start_, rate_, distance0_;  // distance0_: the estimate of the reinitialization start
   IntView1 near_, near_ids_;  // scratch of the patch scan
   void reinitialize_components(int first, int last);  // components [first, last)
