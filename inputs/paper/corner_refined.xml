@@ -6,12 +6,13 @@
      around them (Refinement/buffer_cells; at CFL 0.5 a front crosses 2.5 cells between the
      regrids every 5 steps). 0.4 um, the uniform deck's spacing, does not tile into 4 levels
      of even patches of at least 12 cells (500 = 4 x 125).
-     Against the same deck uniform at 0.625 um (perf/RESULTS.md, "Tied species in the
-     prolongation" and "Smooth ranges in the ghost prolongation"; 2 cores): 1.82 times fewer
-     cell-updates, 144 s against 152 s; F(15 ns) 2.1 times the uniform run's (the
-     uniform run at CFL 0.45 gives 2.9 times: F this early in ignition is that sensitive), the
-     hottest HMX cell 4 % hotter, and the binder's peak temperature 4 % lower, not understood
-     yet (docs/refinement.md, "Not built yet"). Take its F(t) as an order of magnitude.
+     Against the same deck uniform at 0.625 um (perf/RESULTS.md, "Cell centres independent of
+     the patch layout"; 2 cores): 1.82 times fewer cell-updates; F(15 ns) 0.38 times the
+     uniform run's and the hottest HMX cell 2 % cooler (the uniform run with the notch moved
+     by 1e-15 m gives 0.21 times the F and loses all its debonding: F this early in ignition,
+     and the debonding at cohesive strength 0, are that sensitive), and the binder's peak
+     temperature 3.5 % lower, not understood yet (docs/refinement.md, "Not built yet"). Take
+     its F(t) as an order of magnitude.
      Run: ./build/openmp/pbxshock inputs/paper/corner_refined.xml   (README.md; outputs:
      docs/output.md; multi-level dumps: docs/refinement.md) -->
 <ParameterList name="pbxshock">
