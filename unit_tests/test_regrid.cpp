@@ -8,11 +8,14 @@
 //   boundaries cut families in two (the regrid then first moves them onto one rank);
 // - refined children of a state with species keep their mass fractions summing to 1, and
 //   those beside a wall see the wall flip their own material's shear stresses, those beside
-//   a piston their own material's inflow state, and those beside a free surface its release.
+//   a piston their own material's inflow state, and those beside a free surface its release;
+// - a linear field stays exactly linear when a patch refines in the same regrid as its coarser
+//   neighbour (its parent's coarse-fine ghosts come from that neighbour's old cells).
 #include <gtest/gtest.h>
 #include <mpi.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -78,7 +81,7 @@ void for_cells_beside_low_x(const Mesh& mesh, const At& at) {
     const PatchGeometry& g = mesh.geometry(lp);
     if (g.x0[0] != 0.0) continue;
     for (int j = f.begin(1); j < f.end(1); ++j)
-      for (int i = f.begin(0); i < f.begin(0) + 2; ++i) at(lp, j, i, g.x0[0] + (i - f.ng[0] + 0.5) * g.dx[0]);
+      for (int i = f.begin(0); i < f.begin(0) + 2; ++i) at(lp, j, i, g.centre(0, i - f.ng[0]));
   }
 }
 
@@ -105,7 +108,7 @@ Pack5 gas_on_a_density_line(const Mesh& mesh) {
     const PatchGeometry& g = mesh.geometry(lp);
     for (int j = s.begin(1); j < s.end(1); ++j)
       for (int i = s.begin(0); i < s.end(0); ++i) {
-        q(lp, cons::density, 0, j, i) = 1.0 + g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0];
+        q(lp, cons::density, 0, j, i) = 1.0 + g.centre(0, i - s.ng[0]);
         q(lp, cons::energy, 0, j, i) = 2.0;
       }
   }
@@ -212,6 +215,54 @@ TEST(Regrid, RefiningEverythingAndCoarseningBackIsTheIdentity) {
   EXPECT_LT(worst, 1e-14 * 10);
 }
 
+TEST(Regrid, ALinearFieldStaysLinearWhenAPatchAndItsCoarserNeighbourRefineTogether) {
+  // rho = 1 + x (periodic in y, so only the x seam breaks the line; every patch checked lies in
+  // 1/4 <= x <= 3/4, three root patches from it). First root (1,1) refines; then its child
+  // (3,2) on level 1 and its coarser face neighbour, root (2,1), refine in the same regrid, so
+  // that child's parent ghosts at x = 1/2 are prolonged from root (2,1)'s old cells, and 2:1
+  // balance refines roots (1,0) and (2,0) as well. Limited-linear prolongation reproduces a
+  // linear field (minmod of equal slopes is that slope) and restriction of it is linear, so
+  // every cell of the final mesh there is 1 + x_centre to round-off: 1e-14 on values of 1 to 2.
+  // A child prolonged from ghosts that were not filled, or filled from the wrong cells, leaves
+  // the line by a fraction of its parent's step h = 1/32.
+  std::unique_ptr<Mesh> mesh = root_mesh(world_rank(), world_size());
+  Pack5 u = gas_on_a_density_line(*mesh);
+  auto flags_for = [](const Mesh& m, const std::vector<std::array<int, 3>>& level_x_y) {
+    std::vector<int> flags(m.num_local(), 0);
+    for (int lp = 0; lp < m.num_local(); ++lp) {
+      const LogicalLocation& loc = m.tree().leaf(m.local_gids()[lp]);
+      for (const auto& l : level_x_y)
+        if (loc.level == l[0] && loc.lx[0] == l[1] && loc.lx[1] == l[2]) flags[lp] = 1;
+    }
+    return flags;
+  };
+  RegridResult first = regrid(*mesh, flags_for(*mesh, {{0, 1, 1}}), {RegridPack{&u, ProlongationSlope::limited}});
+  ASSERT_EQ(first.refined, 4);
+  RegridResult second =
+      regrid(*first.mesh, flags_for(*first.mesh, {{1, 3, 2}, {0, 2, 1}}), {RegridPack{&u, ProlongationSlope::limited}});
+  // (3,2) and root (2,1) as asked, roots (1,0) and (2,0) for balance: 16 new leaves.
+  EXPECT_EQ(second.refined, 16);
+  EXPECT_EQ(unbalanced_pairs(second.mesh->tree()), 0);
+  const Mesh& m = *second.mesh;
+  const PatchShape& s = m.shape();
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), u);
+  double worst = 0;
+  long checked = 0, on_level_2 = 0;
+  for (int lp = 0; lp < m.num_local(); ++lp) {
+    const PatchGeometry& g = m.geometry(lp);
+    if (g.centre(0, 0) < 0.25 || g.centre(0, s.n[0] - 1) > 0.75) continue;
+    on_level_2 += m.tree().leaf(m.local_gids()[lp]).level == 2;
+    for (int j = s.begin(1); j < s.end(1); ++j)
+      for (int i = s.begin(0); i < s.end(0); ++i) {
+        worst = std::max(worst, std::fabs(h(lp, cons::density, 0, j, i) - (1.0 + g.centre(0, i - s.ng[0]))));
+        ++checked;
+      }
+  }
+  EXPECT_LT(max_over_ranks(worst), 1e-14);
+  EXPECT_EQ(sum_over_ranks(double(on_level_2)), 4.0) << "the children of (3,2) are among the checked patches";
+  EXPECT_GT(sum_over_ranks(double(checked)), 0.0);
+}
+
 TEST(Regrid, RefinedChildrenOfAReactingStateKeepTheirMassFractionsSummingToOne) {
   // A state with 4 species (VarLayout::species0 = 5) whose mass fractions sum to 1 in every
   // cell, random otherwise; every patch refined. With its layout passed (as the runs do), each
@@ -279,7 +330,7 @@ TEST(Regrid, ChildrenBesideAReflectingWallSeeTheWallFlipTheirMaterialsShear) {
       const PatchGeometry& g = mesh->geometry(lp);
       for (int j = s.begin(1); j < s.end(1); ++j)
         for (int i = s.begin(0); i < s.end(0); ++i) {
-          const double x = g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0];
+          const double x = g.centre(0, i - s.ng[0]);
           h(lp, cons::density, 0, j, i) = 1.0;
           h(lp, cons::energy, 0, j, i) = 2.0;
           h(lp, shear, 0, j, i) = b * x;
