@@ -34,8 +34,8 @@ inline CellSamples samples(pbxshock::Simulation& sim, int field) {
     for (int k = s.begin(2); k < s.end(2); ++k)
       for (int j = s.begin(1); j < s.end(1); ++j)
         for (int i = s.begin(0); i < s.end(0); ++i) {
-          out.x.push_back(g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0]);
-          out.y.push_back(g.x0[1] + (j - s.ng[1] + 0.5) * g.dx[1]);
+          out.x.push_back(g.centre(0, i - s.ng[0]));
+          out.y.push_back(g.centre(1, j - s.ng[1]));
           out.value.push_back(h(p, field, k, j, i));
         }
   }

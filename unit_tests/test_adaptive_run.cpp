@@ -58,7 +58,7 @@ double sod_l1(pbxshock::Simulation& sim) {
   for (int p = 0; p < sim.mesh().num_local(); ++p) {
     const auto& g = sim.mesh().geometry(p);
     for (int i = s.begin(0); i < s.end(0); ++i) {
-      const double x = g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0];
+      const double x = g.centre(0, i - s.ng[0]);
       l1 += std::fabs(h(p, 0, 0, 0, i) - exact.sample((x - 0.5) / 0.2).rho) * g.dx[0];
     }
   }

@@ -103,7 +103,7 @@ TEST(Boundaries, SodAlongZIn3D) {
     for (int k = s.begin(2); k < s.end(2); ++k)
       for (int j = s.begin(1); j < s.end(1); ++j)
         for (int i = s.begin(0); i < s.end(0); ++i) {
-          const double z = g.x0[2] + (k - s.ng[2] + 0.5) * g.dx[2];
+          const double z = g.centre(2, k - s.ng[2]);
           l1 += std::fabs(h(p, 0, k, j, i) - exact.sample((z - 0.5) / 0.2).rho);
           spread = std::fmax(spread, std::fabs(h(p, 0, k, j, i) - h(p, 0, k, s.begin(1), s.begin(0))));
           ++n;

@@ -53,9 +53,9 @@ Box periodic_box(int dim) {
       for (int j = s.begin(1); j < s.end(1); ++j)
         for (int i = s.begin(0); i < s.end(0); ++i) {
           const PatchGeometry& g = b.mesh->geometry(lp);
-          const double x = two_pi_over_l * (g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0]);
-          const double y = two_pi_over_l * (g.x0[1] + (j - s.ng[1] + 0.5) * g.dx[1]);
-          const double z = dim == 3 ? two_pi_over_l * (g.x0[2] + (k - s.ng[2] + 0.5) * g.dx[2]) : 0.0;
+          const double x = two_pi_over_l * (g.centre(0, i - s.ng[0]));
+          const double y = two_pi_over_l * (g.centre(1, j - s.ng[1]));
+          const double z = dim == 3 ? two_pi_over_l * (g.centre(2, k - s.ng[2])) : 0.0;
           const double rho = b.material.eos.rho0 * (1.0 + 0.05 * std::sin(x + 2 * y + z));
           const double vel[3] = {300 * std::cos(x - y), -150 * std::sin(2 * x + z), dim == 3 ? 80 * std::cos(y + z) : 0.0};
           const double e = 2e5 * (1.2 + std::cos(x) * std::sin(y - z));

@@ -305,7 +305,7 @@ TEST(CoarseFineGhosts, LevelsetsProlongUnlimitedStatesLimited) {
   const int np = mesh.num_local();
   auto field = [&](int lp, int j, int i) {
     const PatchGeometry& g = mesh.geometry(lp);
-    const double x = g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0], y = g.x0[1] + (j - s.ng[1] + 0.5) * g.dx[1];
+    const double x = g.centre(0, i - s.ng[0]), y = g.centre(1, j - s.ng[1]);
     const double hc = 1.0 / 32, x0 = 0.25 - hc / 2 + hc / 4, y0 = 0.5 + hc / 2 + hc / 4, w = 2 * hc;
     return std::exp(-((x - x0) * (x - x0) + (y - y0) * (y - y0)) / (w * w));
   };
@@ -423,8 +423,8 @@ TEST(CoarseFineGhosts, BitFlagsAreOredAcrossAFinerFaceAndCopiedFromACoarserOne) 
   };
   auto centre = [&](int lp, int j, int i, double* x, double* y) {
     const PatchGeometry& g = mesh.geometry(lp);
-    *x = g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0];
-    *y = g.x0[1] + (j - s.ng[1] + 0.5) * g.dx[1];
+    *x = g.centre(0, i - s.ng[0]);
+    *y = g.centre(1, j - s.ng[1]);
   };
   auto p = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), mesh.halo().map.prolongations);
   std::vector<std::vector<bool>> prolonged(np, std::vector<bool>(s.total_cells(), false));

@@ -43,7 +43,7 @@ TEST(Conduction, SineModeDecaysAtTheDiffusionRate) {
     for (int p = 0; p < sim.mesh().num_local(); ++p) {
       const auto& g = sim.mesh().geometry(p);
       for (int i = s.begin(0); i < s.end(0); ++i) {
-        const double x = g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0];
+        const double x = g.centre(0, i - s.ng[0]);
         h(p, pbxshock::cons::energy, 0, 0, i) += rho * cv * amplitude * std::sin(wave * x);
       }
     }

@@ -88,7 +88,7 @@ ZalesakResult rotate_slotted_disk(int cells) {
   for (int p = 0; p < np; ++p)
     for (int j = 0; j < s.total(1); ++j)
       for (int i = 0; i < s.total(0); ++i) {
-        const double x = mesh.geometry(p).x0[0] + (i - s.ng[0] + 0.5) * dx, y = mesh.geometry(p).x0[1] + (j - s.ng[1] + 0.5) * dx;
+        const double x = mesh.geometry(p).centre(0, i - s.ng[0]), y = mesh.geometry(p).centre(1, j - s.ng[1]);
         hv(p, 0, 0, j, i) = -omega * (y - 50);
         hv(p, 1, 0, j, i) = omega * (x - 50);
         hv(p, 2, 0, j, i) = 0;
@@ -173,8 +173,8 @@ ReinitResult reinitialize_distorted_circle(double distortion_floor, double disto
   const int np = mesh.num_local();
   const double dx = 1.0 / cells, R = 0.3;
   auto centre_of = [&](int p, int j, int i, double& x, double& y) {
-    x = mesh.geometry(p).x0[0] + (i - s.ng[0] + 0.5) * dx;
-    y = mesh.geometry(p).x0[1] + (j - s.ng[1] + 0.5) * dx;
+    x = mesh.geometry(p).centre(0, i - s.ng[0]);
+    y = mesh.geometry(p).centre(1, j - s.ng[1]);
   };
   auto h = Kokkos::create_mirror_view(ls.phi());
   for (int p = 0; p < np; ++p)

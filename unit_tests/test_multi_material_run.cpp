@@ -38,7 +38,7 @@ double at(pbxshock::Simulation& sim, const std::string& name, double x, double y
       const auto& g = sim.mesh().geometry(p);
       for (int j = s.begin(1); j < s.end(1); ++j)
         for (int i = s.begin(0); i < s.end(0); ++i) {
-          const double cx = g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0], cy = g.x0[1] + (j - s.ng[1] + 0.5) * g.dx[1];
+          const double cx = g.centre(0, i - s.ng[0]), cy = g.centre(1, j - s.ng[1]);
           if (std::hypot(cx - x, cy - y) < 1e-3 * g.dx[0]) return h(p, f.var, 0, j, i);
         }
     }

@@ -111,7 +111,7 @@ TubeErrors run_tube(Direction direction, bool refined, double t_end, double p0, 
   const PatchShape& s = mesh->shape();
   auto centre = [&](int lp, int j, int i) {
     const PatchGeometry& g = mesh->geometry(lp);
-    return std::array<double, 2>{g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0], g.x0[1] + (j - s.ng[1] + 0.5) * g.dx[1]};
+    return std::array<double, 2>{g.centre(0, i - s.ng[0]), g.centre(1, j - s.ng[1])};
   };
   {
     // Cell averages of the initial state: along the diagonal the discontinuity runs through

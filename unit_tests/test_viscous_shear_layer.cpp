@@ -46,7 +46,7 @@ double shear_layer_error(int n) {
   Pack5 u("u", np, m.vars.nvar, s.total(2), s.total(1), s.total(0)), u0("u0", np, m.vars.nvar, s.total(2), s.total(1), s.total(0));
   Pack5 du("du", np, m.vars.nvar, s.total(2), s.total(1), s.total(0));
   auto h = Kokkos::create_mirror_view(u);
-  auto cell_y = [&](int p, int j) { return mesh.geometry(p).x0[1] + (j - s.ng[1] + 0.5) * dy; };
+  auto cell_y = [&](int p, int j) { return mesh.geometry(p).centre(1, j - s.ng[1]); };
   for (int p = 0; p < np; ++p)
     for (int j = 0; j < s.total(1); ++j)
       for (int i = 0; i < s.total(0); ++i) {

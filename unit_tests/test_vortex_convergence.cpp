@@ -63,7 +63,7 @@ double vortex_l1(int cells, double end_time, bool refined_box = false) {
     const auto& g = sim->mesh().geometry(p);
     for (int j = s.begin(1); j < s.end(1); ++j)
       for (int i = s.begin(0); i < s.end(0); ++i) {
-        const double x = g.x0[0] + (i - s.ng[0] + 0.5) * g.dx[0], y = g.x0[1] + (j - s.ng[1] + 0.5) * g.dx[1];
+        const double x = g.centre(0, i - s.ng[0]), y = g.centre(1, j - s.ng[1]);
         l1 += std::fabs(h(p, 0, 0, j, i) - exact_density(x, y, end_time)) * g.dx[0] * g.dx[1];
       }
   }
