@@ -75,7 +75,10 @@ ListSpec levelset_parameters() {
          "reach past the ghost band (3.5 cells) and its probes (1.5 cells). On a refined mesh these are cells of the "
          "finest level, and every patch the band reaches is kept there (Refinement).",
          5.5, 100)
-      .integer("reinit_interval", 5, "Steps between reinitializations to a signed distance (0: never).", 0, 1000000)
+      .integer("reinit_interval", 5,
+               "Steps between reinitializations to a signed distance (0: never; allowed, with a caution: a run may "
+               "fail without them, docs/numerics.md).",
+               0, 1000000)
       .integer("reinit_iterations", 10, "Pseudo-time steps (TVD-RK3) of one reinitialization.", 1, 1000)
       .real("reinit_cfl", 0.3, "", "Pseudo-time step of the reinitialization over the cell size.", 0.01, 0.5)
       .real("contact_gap_cells", 0.5, "cells",

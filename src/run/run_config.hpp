@@ -6,6 +6,7 @@
 #pragma once
 #include <array>
 #include <string>
+#include <vector>
 
 #include <Teuchos_ParameterList.hpp>
 
@@ -30,6 +31,9 @@ struct RunConfig {
   BoundaryConditions boundaries;
   MaterialModel material;
   std::string material_summary;  // what the reader derived (lumped branches), for the log
+  // Settings the deck may choose but that are known to fail on some runs: one line each,
+  // printed at the start of the run (a deck error would forbid what some runs do well with).
+  std::vector<std::string> cautions;
   InitialCondition initial;
   OutputConfig output;
   // A deck with `Materials` (several materials and void): then `material` and `initial` are

@@ -397,6 +397,8 @@ RunSummary Simulation::run_steps() {
     for (const auto& m : config_.materials)
       log_ << "pbxshock: material " << m.name << " fills " << m.region << (m.summary.empty() ? "" : "; " + m.summary)
            << std::endl;
+  if (is_root())
+    for (const std::string& caution : config_.cautions) log_ << "pbxshock: caution: " << caution << std::endl;
   if (!restart) {
     write_fields();
     write_history_row(0.0);
