@@ -132,7 +132,7 @@ add_test(NAME mpi2.too_few_patches_exits_2 COMMAND bash -c
   "out=$(${PBX_MPIEXEC} ${PBX_MPI_FLAGS_TEXT} $<TARGET_FILE:pbxshock> ${CMAKE_CURRENT_SOURCE_DIR}/decks/one_patch.xml 2>&1); code=$?; echo \"$out\"; [ $code -eq 2 ] && [ $(echo \"$out\" | grep -c 'Mesh: 1 patches for 2 ranks') -eq 1 ]")
 set_tests_properties(mpi2.too_few_patches_exits_2 PROPERTIES TIMEOUT 60 ENVIRONMENT "OMP_NUM_THREADS=1" PROCESSORS 2)
 # The physics tests again on 2 ranks: patches split across ranks, halos over MPI.
-set(_mpi2_physics_filter PatchMigration.*:AdaptiveRun.*:CoarseFineGhosts.*:FluxCorrection.*:RefinedSod.*:Regrid.*:Redistribution.*:Conservation.*:Restart.*:GhostFluid.RankAndPatch*:MultiMaterialRun.*:IsentropicVortex.*:ShockTube.*:Boundaries.*:EulerFlux.Uniform*:Outputs.*:Materials/Hugoniot.*Up1500:ElasticPlastic.PistonMatchesExactPack:Tarver.*Solver:Conduction.*:RefinedGhostFluid.*)
+set(_mpi2_physics_filter PatchMigration.*:InterfaceTravel.*:AdaptiveRun.*:CoarseFineGhosts.*:FluxCorrection.*:RefinedSod.*:Regrid.*:Redistribution.*:Conservation.*:Restart.*:GhostFluid.RankAndPatch*:MultiMaterialRun.*:IsentropicVortex.*:ShockTube.*:Boundaries.*:EulerFlux.Uniform*:Outputs.*:Materials/Hugoniot.*Up1500:ElasticPlastic.PistonMatchesExactPack:Tarver.*Solver:Conduction.*:RefinedGhostFluid.*)
 if(PBX_SANITIZE)
   # Under ASan this test took 725 s on a slow 2-core VM (2026-12-21), against ~30 s with
   # OpenMP, and CI came within 7 minutes of its 90. Its four heaviest cases (520 of those

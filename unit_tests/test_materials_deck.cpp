@@ -115,18 +115,6 @@ TEST(MaterialsDeck, MeshFaultsOfTheGhostFluidMethodAreDeckErrors) {
   EXPECT_NE(input_error(d("band").set("Levelsets/band_cells", 4.0)).find("Levelsets/band_cells"), std::string::npos);
 }
 
-TEST(MaterialsDeck, NeverReinitializingTheLevelsetsIsAllowedWithACaution) {
-  // reinit_interval 0 reads (some runs do well without it) but the run is told why it may
-  // fail; the default interval gives no caution.
-  const auto d = [](const std::string& n) { return testing_helpers::three_phase_deck("materials_reinit_" + n); };
-  EXPECT_TRUE(read_run_config(d("default").list()).cautions.empty());
-  const RunConfig never = read_run_config(d("never").set("Levelsets/reinit_interval", 0).list());
-  EXPECT_EQ(never.levelsets.reinit_interval, 0);
-  ASSERT_EQ(never.cautions.size(), 1u);
-  EXPECT_EQ(never.cautions[0].rfind("Levelsets/reinit_interval = 0: the levelsets are never reinitialized", 0), 0u)
-      << never.cautions[0];
-}
-
 TEST(MaterialsDeck, EachPistonPushesItsOwnMaterialsRankineHugoniotState) {
   // The piston on top pushes Estane: its inflow state is on Estane's Hugoniot, from Estane's
   // state at rest relative to the piston (the material moves at -500 m/s: Up = 1500 - 500).

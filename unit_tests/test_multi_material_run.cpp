@@ -205,26 +205,47 @@ TEST(MultiMaterialRun, VoidAndHotspotVolumesMeasureTheirAreas) {
   EXPECT_EQ(single_rows[0][11], 0);
 }
 
-TEST(MultiMaterialRun, RestartContinuesBitForBit) {
+namespace {
+// The three-phase deck to 24 steps, then again restarted from its checkpoint of step 12: every
+// checkpointed value bit for bit, and the interfaces' travel. Returns the travel the checkpoint
+// carried.
+double expect_restart_bit_for_bit(const std::string& name, int reinit_interval) {
   std::ostringstream log;
-  const auto deck = testing_helpers::three_phase_deck("multi_restart").set("Time/max_steps", 24).set("Output/checkpoint_every", 12);
-  auto full = testing_helpers::run_deck(deck, log);
-  ASSERT_EQ(full->clock().step, 24);
+  const auto deck = [&] {
+    return testing_helpers::three_phase_deck(name)
+        .set("Time/max_steps", 24)
+        .set("Output/checkpoint_every", 12)
+        .set("Levelsets/reinit_interval", reinit_interval);
+  };
+  auto full = testing_helpers::run_deck(deck(), log);
+  EXPECT_EQ(full->clock().step, 24);
   const auto reference = testing_helpers::checkpoint_state(*full);
-  // 12 is not a multiple of the reinitialization interval (5): the schedule must carry over.
-  auto resumed = testing_helpers::run_deck(
-      testing_helpers::three_phase_deck("multi_restart")
-          .set("Time/max_steps", 24)
-          .set("Output/checkpoint_every", 12)
-          .set("Output/restart_from", test_output_path("multi_restart/checkpoint_000012.h5")),
-      log);
+  const std::string checkpoint = test_output_path(name + "/checkpoint_000012.h5");
+  auto resumed = testing_helpers::run_deck(deck().set("Output/restart_from", checkpoint), log);
   EXPECT_EQ(resumed->clock().step, 24);
   EXPECT_EQ(resumed->clock().time, full->clock().time);
   const auto again = testing_helpers::checkpoint_state(*resumed);
-  ASSERT_EQ(again.size(), reference.size());
+  EXPECT_EQ(again.size(), reference.size());
   long differ = 0;
-  for (size_t n = 0; n < again.size(); ++n) differ += !(again[n] == reference[n]);
-  EXPECT_EQ(differ, 0) << "values differing after restart, of " << again.size();
+  for (size_t n = 0; n < std::min(again.size(), reference.size()); ++n) differ += !(again[n] == reference[n]);
+  EXPECT_EQ(differ, 0) << "values differing after restart, of " << again.size() << " (reinit_interval " << reinit_interval << ")";
+  // The interfaces' travel since the last reinitialization goes on from the checkpoint's: a
+  // restart that started it again from 0 would be short by the travel before step 12.
+  EXPECT_EQ(resumed->model().interface_travel(), full->model().interface_travel());
+  // The checkpoint's root attributes (no fields asked for).
+  return pbxshock::read_patch_file(checkpoint, resumed->mesh(), {}).at("interface_travel");
+}
+}  // namespace
+
+TEST(MultiMaterialRun, RestartContinuesBitForBit) {
+  // 12 is not a multiple of the reinitialization interval (5): the schedule must carry over.
+  expect_restart_bit_for_bit("multi_restart", 5);
+  // Without a schedule the levelsets are reinitialized when the interfaces have travelled half
+  // a cell (GhostFluidSolver::step): the travel at step 12 must carry over, and it is not 0
+  // there (else this case would not test it).
+  const double travel = expect_restart_bit_for_bit("multi_restart_travel", 0);
+  std::printf("interfaces' travel carried by the checkpoint of step 12: %.4f cells\n", travel);
+  EXPECT_GT(travel, 0.0);
 }
 
 namespace {

@@ -1,6 +1,6 @@
 // Checkpoint and restart. A checkpoint is a patch file (same layout as field dumps) holding
-// the conserved variables bit for bit, plus the run clock: time, step, and the output
-// schedule. Restarting from it reproduces the uninterrupted run exactly.
+// the conserved variables bit for bit, plus the run clock: time, step, the output schedule
+// and the levelsets' travel since their last reinitialization. Restarting from it reproduces the uninterrupted run exactly.
 #pragma once
 #include <string>
 
@@ -14,6 +14,10 @@ struct RunClock {
   long step = 0;
   double next_field_time = 0;
   long field_index = 0;
+  // Several materials: how far (cells) the interfaces travelled since the levelsets' last
+  // reinitialization, which the next one depends on (solver/ghost_fluid_solver.hpp). 0 in
+  // checkpoints written before it was kept, and with one material.
+  double interface_travel = 0;
 };
 
 // Writes `path` + ".partial" and renames it to `path` when every rank has written its part, so

@@ -76,8 +76,9 @@ ListSpec levelset_parameters() {
          "finest level, and every patch the band reaches is kept there (Refinement).",
          5.5, 100)
       .integer("reinit_interval", 5,
-               "Steps between reinitializations to a signed distance (0: never; allowed, with a caution: a run may "
-               "fail without them, docs/numerics.md).",
+               "At most this many steps between reinitializations to a signed distance (0: no schedule). The run "
+               "also reinitializes whenever the interfaces may have moved half a cell since the last one, whatever "
+               "this is (docs/numerics.md, \"Reinitialization on travel\").",
                0, 1000000)
       .integer("reinit_iterations", 10, "Pseudo-time steps (TVD-RK3) of one reinitialization.", 1, 1000)
       .real("reinit_cfl", 0.3, "", "Pseudo-time step of the reinitialization over the cell size.", 0.01, 0.5)

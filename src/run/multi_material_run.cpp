@@ -200,8 +200,10 @@ std::vector<PackField> MultiMaterialRun::checkpoint_fields() {
 
 void MultiMaterialRun::restarted(const RunClock& clock) {
   // The checkpoint holds interior cells: halos and ghost bands are rebuilt from them exactly as
-  // the step that wrote it rebuilt them, and the reinitialization schedule continues.
+  // the step that wrote it rebuilt them, and the reinitialization schedule and the interfaces'
+  // travel continue.
   solver_->set_steps(clock.step);
+  solver_->set_interface_travel(clock.interface_travel);
   solver_->levelsets().fill_ghosts();
   solver_->fill_ghosts();
 }

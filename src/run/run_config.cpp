@@ -70,11 +70,6 @@ RunConfig read_run_config(const Teuchos::ParameterList& user, Teuchos::Parameter
     c.materials = read_materials(p.sublist("Materials"), c.geometry, c.mesh.dim, c.time.end_time);
     c.interfaces = read_interfaces(p.sublist("Interfaces"), c.materials);
     c.levelsets = read_levelset_control(p.sublist("Levelsets"));
-    if (c.levelsets.reinit_interval == 0)
-      c.cautions.push_back(
-          "Levelsets/reinit_interval = 0: the levelsets are never reinitialized on schedule (a regrid that changes "
-          "the mesh still does), so they drift from signed distances; inputs/paper/corner_refined.xml fails at 8.2 ns "
-          "with it (docs/numerics.md, \"Deck checks\")");
     check_multi_material_mesh(c.mesh);
     c.mesh.ghost_layers = gfm_ghost_layers;
     c.piston_material = set_piston_inflow_states(c.boundaries, c.materials, c.geometry, c.mesh);

@@ -31,9 +31,6 @@ struct RunConfig {
   BoundaryConditions boundaries;
   MaterialModel material;
   std::string material_summary;  // what the reader derived (lumped branches), for the log
-  // Settings the deck may choose but that are known to fail on some runs: one line each,
-  // printed at the start of the run (a deck error would forbid what some runs do well with).
-  std::vector<std::string> cautions;
   InitialCondition initial;
   OutputConfig output;
   // A deck with `Materials` (several materials and void): then `material` and `initial` are

@@ -345,6 +345,7 @@ void Simulation::write_history_row(double dt) {
 }
 
 void Simulation::write_checkpoint_now(const std::string& name) {
+  clock_.interface_travel = model_->interface_travel();
   write_checkpoint(path(name), *mesh_, model_->checkpoint_fields(), clock_);
 }
 
@@ -397,8 +398,6 @@ RunSummary Simulation::run_steps() {
     for (const auto& m : config_.materials)
       log_ << "pbxshock: material " << m.name << " fills " << m.region << (m.summary.empty() ? "" : "; " + m.summary)
            << std::endl;
-  if (is_root())
-    for (const std::string& caution : config_.cautions) log_ << "pbxshock: caution: " << caution << std::endl;
   if (!restart) {
     write_fields();
     write_history_row(0.0);

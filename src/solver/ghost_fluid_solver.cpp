@@ -3,6 +3,8 @@
 // material's velocity, then each material's stage and the levelsets' stage are combined.
 #include "solver/ghost_fluid_solver.hpp"
 
+#include <mpi.h>
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -249,12 +251,14 @@ void GhostFluidSolver::step(double dt) {
   // Once per step, here rather than in select_active_patches: stable_dt selected the same
   // patches from the same levelsets.
   if (mesh_.tree().max_level() > 0) check_interface_levels();
+  double local_speed = 0, speed = 0;
   for (int stage = 0; stage < 3; ++stage) {
     // The ghosts of the last step's end are still current unless chemistry changed the state.
     if (stage > 0 || reacts || !ghosts_current_) fill_ghosts();
     for (int m = 0; m < count(); ++m) {
       material_velocity(mesh_.shape(), conserved(m), velocity_);
       levelsets_.stage_rate(m, velocity_);
+      local_speed = std::max(local_speed, double(max_band_speed(mesh_.shape(), levelsets_.phi(), m, velocity_, levelsets_.band())));
     }
     for (auto& solver : solvers_) solver->stage(stage, dt);
     levelsets_.stage_combine(stage, dt);
@@ -262,8 +266,23 @@ void GhostFluidSolver::step(double dt) {
   levelsets_.end_step();
   close_interfaces();
   ++steps_;
-  if (settings_.reinit_interval > 0 && steps_ % settings_.reinit_interval == 0)
+  // The band beyond a material's ghost band holds its far state at rest, so those levelset
+  // cells keep their values while the interface comes towards them. Once it has come half a
+  // cell (the ghost band's 3.5 cells less ENO3's reach of 3), a cell outside the band could lie
+  // within an ENO3 stencil of a real cell, and after 3.5 cells the contour would stall on it
+  // and open a void gap. A reinitialization makes the band signed distances again. The travel
+  // is bounded by the largest speed in the bands (all ranks) over the step; it reinitializes
+  // when the next step, as long as this one, would pass the limit.
+  MPI_Allreduce(&local_speed, &speed, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  const double step_travel = speed * dt / spacing_;
+  travel_cells_ += step_travel;
+  const bool scheduled = settings_.reinit_interval > 0 && steps_ % settings_.reinit_interval == 0;
+  const bool travelled = travel_cells_ + step_travel > travel_limit_cells();
+  if (scheduled || travelled) {
+    if (!scheduled) ++travel_reinits_;
     levelsets_.reinitialize_all();
+    travel_cells_ = 0;
+  }
   for (int m = 0; m < count(); ++m) solvers_[m]->react(0.5 * dt, levelsets_.phi(), m);
   // Current ghost bands (and levelset halos, after the clipping) for the next time step's
   // bound and for anyone reading the state.

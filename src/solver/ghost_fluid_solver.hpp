@@ -3,7 +3,10 @@
 // levelset moves with its own velocity in the same TVD-RK3 stages as the flow, and before
 // every stage every material's ghost band is filled from interface Riemann problems
 // (gfm/ghost_fluid_extension.hpp). After each step the levelsets are held apart (non-
-// penetration) and, every reinit_interval steps, reinitialized to signed distances.
+// penetration) and reinitialized to signed distances every reinit_interval steps, and sooner
+// when the interfaces may have travelled half a cell since the last reinitialization: the
+// levelset band beyond the ghost band holds the far state at rest and does not move, so the
+// interface must not come within ENO3's reach (3 cells) of it (see step()).
 //
 // Each pair of materials meets by its InterfaceLaw (gfm/interface_laws.hpp): bonded with a
 // cohesive strength, debonding for good where the interfacial tension exceeds it, or
@@ -12,8 +15,8 @@
 // (gfm/contact_closure.hpp). Chemistry runs in each material's own cells only. On a refined
 // mesh the band, probes and gaps are measured in the finest cells, where every interface must
 // lie (the levelset-band refinement criterion keeps them there; check_interface_levels stops
-// a run where one escapes). Not done yet:
-// the levelset band beyond the ghost band moves with the far state's velocity (keep it at rest).
+// a run where one escapes). Not done yet: an extension velocity over the whole band, which
+// would let the levelsets go longer without reinitialization.
 // Tested by unit_tests/test_ghost_fluid.cpp; decks run it through run/multi_material_run.hpp.
 #pragma once
 #include <array>
@@ -51,7 +54,7 @@ struct GhostFluidSettings {
   double cfl = 0.5;
   double max_dt = 0;  // 0: no limit
   LevelsetSettings levelset;
-  int reinit_interval = 5;  // steps between reinitializations; 0: never
+  int reinit_interval = 5;  // at most this many steps between reinitializations; 0: no schedule
   std::vector<InterfaceLaw> interfaces;  // pairs not listed are bonded without cohesion
   double contact_gap_cells = 0.5;        // surfaces closer than this (in cells) touch
   // Update each material only on the patches its levelset reaches within the ghost band and
@@ -80,6 +83,14 @@ class GhostFluidSolver {
   long steps() const { return steps_; }
   // Steps taken before (a restart): the reinitialization schedule counts from them.
   void set_steps(long steps) { steps_ = steps; }
+  // How far (in cells, at most) the interfaces travelled since the last reinitialization;
+  // checkpoints carry it, so that a restart reinitializes where the run did.
+  double interface_travel() const { return travel_cells_; }
+  void set_interface_travel(double cells) { travel_cells_ = cells; }
+  // The travel that forces a reinitialization: the ghost band's depth less ENO3's reach.
+  double travel_limit_cells() const { return band_.depth / spacing_ - eno3_ghosts; }
+  // How many reinitializations the travel forced before the schedule was due (a diagnostic).
+  long travel_reinitializations() const { return travel_reinits_; }
   // How many local patches material m's last step updated, and which (1: updated).
   int active_patch_count(int m) const;
   std::vector<int> active_patch_flags(int m) const;
@@ -122,6 +133,8 @@ class GhostFluidSolver {
   std::vector<IntView1> near_;        // per material: per patch, whether it reaches it (its set's flags)
   IntView1 interface_patches_;        // per patch, whether it may hold a ghost band this step
   long steps_ = 0;
+  double travel_cells_ = 0;  // see interface_travel()
+  long travel_reinits_ = 0;
   // Whether the ghost bands match the state: true after fill_ghosts, which a caller that
   // writes the state must call before the next step.
   bool ghosts_current_ = false;
