@@ -1,6 +1,7 @@
 // Checkpoint and restart. A checkpoint is a patch file (same layout as field dumps) holding
 // the conserved variables bit for bit, plus the run clock: time, step, the output schedule
-// and the levelsets' travel since their last reinitialization. Restarting from it reproduces the uninterrupted run exactly.
+// and the levelsets' travel since their last reinitialization. Restarting from it reproduces
+// the uninterrupted run exactly.
 #pragma once
 #include <string>
 
