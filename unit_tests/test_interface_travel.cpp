@@ -3,7 +3,7 @@
 // in its material's cells and ghost band (3.5 cells deep); band cells beyond hold the far
 // state at rest and do not move. Until the solver reinitialized on the interfaces' travel,
 // the material whose outside the contact runs into stalled where its frozen cells began,
-// about 5.5 cells from the start, and a void gap opened behind the moving contact
+// about 6 cells from the start, and a void gap opened behind the moving contact
 // (the refined corner deck failed at 8.2 ns that way).
 #include <gtest/gtest.h>
 
@@ -17,14 +17,6 @@ using namespace pbxshock;
 using namespace testing_helpers;
 
 namespace {
-
-MaterialModel ideal_gas() {
-  MaterialModel m;
-  m.eos.kind = EosKind::ideal_gas;
-  m.eos.gamma = 1.4;
-  m.vars = make_layout(2, 0, false);
-  return m;
-}
 
 // The conserved state of an ideal gas moving at u along x.
 std::vector<Real> moving(const MaterialModel& m, double rho, double p, double u) {
@@ -41,9 +33,12 @@ std::vector<Real> moving(const MaterialModel& m, double rho, double p, double u)
 // material's zero contour lies at the exact contact within a quarter cell (the contact is
 // resolved to within a cell; measured: see the printout), the two contours within a tenth of a
 // cell of each other, and no cell of the line is void. Without reinitialization the first gas's
-// contour stays 6.6 cells behind (measured before the fix).
+// contour stays 6.1 cells behind (measured before the fix).
 TEST(InterfaceTravel, AContactCarriedTwelveCellsKeepsBothLevelsetsOnItWithoutScheduledReinitialization) {
-  const MaterialModel gas = ideal_gas();
+  EosParams air;
+  air.kind = EosKind::ideal_gas;
+  air.gamma = 1.4;
+  const MaterialModel gas = fluid_model(air);
   const double u = 100, p = 1e5, travel_cells = 12;
   Tube tube;
   tube.cells = 400;
