@@ -113,6 +113,7 @@ struct TubeResult {
   double surface_x[2] = {0, 0};
   long debonded_cells = 0;  // cells on debonded interfaces at the end (every rank's)
   long steps = 0;
+  long reinitializations = 0;         // by the steps, whatever caused them
   long travel_reinitializations = 0;  // forced by the interfaces' travel (GhostFluidSolver::step)
   double mass_before[2] = {0, 0}, mass_after[2] = {0, 0};  // per unit cross-section, kg/m^2
 };
@@ -177,6 +178,7 @@ inline TubeResult run_tube(const Tube& tube) {
   r.line = composite_line(solver, mesh, tube.distributed);
   line_masses(r.line, dx, r.mass_after);
   r.steps = solver.steps();
+  r.reinitializations = solver.reinitializations();
   r.travel_reinitializations = solver.travel_reinitializations();
   const Pack5 marks("debonded", mesh.num_local(), 1, s.total(2), s.total(1), s.total(0));
   const long mine = solver.mark_debonded_cells(marks);

@@ -207,8 +207,8 @@ TEST(MultiMaterialRun, VoidAndHotspotVolumesMeasureTheirAreas) {
 
 namespace {
 // The three-phase deck to 24 steps, then again restarted from its checkpoint of step 12: every
-// checkpointed value bit for bit, and the interfaces' travel. Returns the travel the checkpoint
-// carried.
+// checkpointed value bit for bit, and the reinitialization's clock. Returns the travel the
+// checkpoint carried.
 double expect_restart_bit_for_bit(const std::string& name, int reinit_interval) {
   std::ostringstream log;
   const auto deck = [&] {
@@ -220,20 +220,44 @@ double expect_restart_bit_for_bit(const std::string& name, int reinit_interval) 
   auto full = testing_helpers::run_deck(deck(), log);
   EXPECT_EQ(full->clock().step, 24);
   const auto reference = testing_helpers::checkpoint_state(*full);
+  pbxshock::RunClock full_clock;
+  full->model().record_model_clock(full_clock);
+  const auto expect_resumed_equal = [&](const std::string& checkpoint, const std::string& what) {
+    auto resumed = testing_helpers::run_deck(deck().set("Output/restart_from", checkpoint), log);
+    EXPECT_EQ(resumed->clock().step, 24) << what;
+    EXPECT_EQ(resumed->clock().time, full->clock().time) << what;
+    const auto again = testing_helpers::checkpoint_state(*resumed);
+    EXPECT_EQ(again.size(), reference.size()) << what;
+    long differ = 0;
+    for (size_t n = 0; n < std::min(again.size(), reference.size()); ++n) differ += !(again[n] == reference[n]);
+    EXPECT_EQ(differ, 0) << "values differing after restart, of " << again.size() << " (reinit_interval "
+                         << reinit_interval << ", " << what << ")";
+    // The reinitialization's clock goes on from the checkpoint's: a restart that started the
+    // travel again from 0 would be short by the travel before step 12, and one that started
+    // the steps since the last reinitialization from 0 would reinitialize late.
+    pbxshock::RunClock resumed_clock;
+    resumed->model().record_model_clock(resumed_clock);
+    EXPECT_EQ(resumed_clock.interface_travel, full_clock.interface_travel) << what;
+    EXPECT_EQ(resumed_clock.steps_since_reinitialization, full_clock.steps_since_reinitialization) << what;
+  };
   const std::string checkpoint = test_output_path(name + "/checkpoint_000012.h5");
-  auto resumed = testing_helpers::run_deck(deck().set("Output/restart_from", checkpoint), log);
-  EXPECT_EQ(resumed->clock().step, 24);
-  EXPECT_EQ(resumed->clock().time, full->clock().time);
-  const auto again = testing_helpers::checkpoint_state(*resumed);
-  EXPECT_EQ(again.size(), reference.size());
-  long differ = 0;
-  for (size_t n = 0; n < std::min(again.size(), reference.size()); ++n) differ += !(again[n] == reference[n]);
-  EXPECT_EQ(differ, 0) << "values differing after restart, of " << again.size() << " (reinit_interval " << reinit_interval << ")";
-  // The interfaces' travel since the last reinitialization goes on from the checkpoint's: a
-  // restart that started it again from 0 would be short by the travel before step 12.
-  EXPECT_EQ(resumed->model().interface_travel(), full->model().interface_travel());
+  expect_resumed_equal(checkpoint, "this format");
+  // A checkpoint as written before it kept the steps since the last reinitialization: the
+  // restart counts them from a schedule that started at step 0, which is this run's (the
+  // travel forced no reinitialization before step 12 at interval 5; without a schedule the
+  // count is not used).
+  const std::string older = test_output_path(name + "/older_format_000012.h5");
+  if (rank() == 0) {
+    std::filesystem::copy_file(checkpoint, older, std::filesystem::copy_options::overwrite_existing);
+    const hid_t f = H5Fopen(older.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    EXPECT_GE(f, 0);
+    EXPECT_GE(H5Adelete(f, "steps_since_reinitialization"), 0);
+    H5Fclose(f);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  expect_resumed_equal(older, "a checkpoint without steps_since_reinitialization");
   // The checkpoint's root attributes (no fields asked for).
-  return pbxshock::read_patch_file(checkpoint, resumed->mesh(), {}).at("interface_travel");
+  return pbxshock::read_patch_file(checkpoint, full->mesh(), {}).at("interface_travel");
 }
 }  // namespace
 

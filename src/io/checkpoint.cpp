@@ -37,7 +37,7 @@ void write_checkpoint(const std::string& path, const Mesh& mesh, const std::vect
     write_patch_file(tmp, mesh, fields,
                      {{"time", c.time}, {"step", double(c.step)}, {"next_field_time", c.next_field_time},
                       {"field_index", double(c.field_index)}, {"interface_travel", c.interface_travel},
-                      {"checkpoint_format", 1.0}});
+                      {"steps_since_reinitialization", double(c.steps_since_reinitialization)}, {"checkpoint_format", 1.0}});
   } catch (const RunError&) {
     if (mesh.rank() == 0) std::remove(tmp.c_str());  // frees the space a full disk needs
     throw;
@@ -91,6 +91,7 @@ RunClock read_checkpoint(const std::string& path, const Mesh& mesh, const std::v
   c.next_field_time = a.at("next_field_time");
   c.field_index = long(a.at("field_index"));
   if (a.count("interface_travel")) c.interface_travel = a.at("interface_travel");
+  if (a.count("steps_since_reinitialization")) c.steps_since_reinitialization = long(a.at("steps_since_reinitialization"));
   return c;
 }
 

@@ -1,6 +1,6 @@
 // Checkpoint and restart. A checkpoint is a patch file (same layout as field dumps) holding
 // the conserved variables bit for bit, plus the run clock: time, step, the output schedule
-// and the levelsets' travel since their last reinitialization. Restarting from it reproduces
+// and where the levelsets' reinitialization stands. Restarting from it reproduces
 // the uninterrupted run exactly.
 #pragma once
 #include <string>
@@ -16,9 +16,11 @@ struct RunClock {
   double next_field_time = 0;
   long field_index = 0;
   // Several materials: how far (cells) the interfaces travelled since the levelsets' last
-  // reinitialization, which the next one depends on (solver/ghost_fluid_solver.hpp). 0 in
-  // checkpoints written before it was kept, and with one material.
+  // reinitialization, and how many steps ago it was; the next one depends on both
+  // (solver/ghost_fluid_solver.hpp). The travel is 0 and the steps -1 (unknown) in checkpoints
+  // written before they were kept; with one material they are not used.
   double interface_travel = 0;
+  long steps_since_reinitialization = -1;
 };
 
 // Writes `path` + ".partial" and renames it to `path` when every rank has written its part, so

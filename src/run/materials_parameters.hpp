@@ -42,7 +42,7 @@ struct InterfaceTable {
 // The levelsets' transport and reinitialization (used with Materials only).
 struct LevelsetControl {
   double band_cells = 8;      // narrow band half-width, cells
-  int reinit_interval = 5;    // steps between reinitializations; 0: never
+  int reinit_interval = 5;    // at most this many steps between reinitializations; 0: no schedule
   int reinit_iterations = 10; // pseudo-time steps per reinitialization
   double reinit_cfl = 0.3;    // pseudo-time step / cell size
   double contact_gap_cells = 0.5;  // surfaces closer than this touch

@@ -198,12 +198,22 @@ std::vector<PackField> MultiMaterialRun::checkpoint_fields() {
   return f;
 }
 
+void MultiMaterialRun::record_model_clock(RunClock& clock) const {
+  clock.interface_travel = solver_->interface_travel();
+  clock.steps_since_reinitialization = solver_->steps_since_reinitialization();
+}
+
 void MultiMaterialRun::restarted(const RunClock& clock) {
   // The checkpoint holds interior cells: halos and ghost bands are rebuilt from them exactly as
-  // the step that wrote it rebuilt them, and the reinitialization schedule and the interfaces'
-  // travel continue.
+  // the step that wrote it rebuilt them, and the reinitialization's clock continues. A
+  // checkpoint written before it kept the steps since the last reinitialization comes from a
+  // run whose schedule counted from step 0 (the count is not used without a schedule).
   solver_->set_steps(clock.step);
-  solver_->set_interface_travel(clock.interface_travel);
+  const int interval = config_.levelsets.reinit_interval;
+  const long since = clock.steps_since_reinitialization >= 0 ? clock.steps_since_reinitialization
+                     : interval > 0                          ? clock.step % interval
+                                                             : clock.step;
+  solver_->set_reinitialization_clock(clock.interface_travel, since);
   solver_->levelsets().fill_ghosts();
   solver_->fill_ghosts();
 }
@@ -225,7 +235,8 @@ void MultiMaterialRun::adopt_regridded_state(const std::vector<CarriedPack>& sta
   Kokkos::deep_copy(solver_->levelsets().phi(), state[nmat].pack);
   Kokkos::deep_copy(solver_->interface_state(), state[nmat + 1].pack);
   // The prolonged levelsets are smooth but not signed distances: reinitialized (the contours
-  // held), then the ghost bands rebuilt, and the schedules continue from the run's step.
+  // held; the solver is new, so its reinitialization clock starts at 0), then the ghost bands
+  // rebuilt.
   solver_->set_steps(steps);
   solver_->levelsets().fill_ghosts();
   solver_->levelsets().reinitialize_all();

@@ -30,7 +30,7 @@ class MultiMaterialRun : public RunModel {
   std::vector<double> history_values() override;
   std::vector<PackField> checkpoint_fields() override;
   void restarted(const RunClock& clock) override;
-  double interface_travel() const override { return solver_->interface_travel(); }
+  void record_model_clock(RunClock& clock) const override;
   // A regrid carries every material's pack (limited), the levelsets (central, reinitialized
   // after the regrid) and the bond state (bit flags). The refinement criteria read the
   // composite density and keep every levelset's narrow band on the finest level.

@@ -92,9 +92,9 @@ class RunModel {
   // does once they are read: ghosts refilled, counters set to the checkpoint's step.
   virtual std::vector<PackField> checkpoint_fields() = 0;
   virtual void restarted(const RunClock& clock) = 0;
-  // What the checkpoint's clock carries for the model beyond the step: the interfaces' travel
-  // since the levelsets' last reinitialization (0 with one material).
-  virtual double interface_travel() const = 0;
+  // What the checkpoint's clock carries for the model beyond the step: where the levelsets'
+  // reinitialization stands (RunClock; nothing with one material).
+  virtual void record_model_clock(RunClock& clock) const = 0;
 
   // Adaptive refinement (mesh/regrid.hpp): handles to the packs of state a regrid carries onto
   // the new leaves, each with its prolongation, and, on a model built anew on the regridded

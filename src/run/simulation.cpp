@@ -345,7 +345,7 @@ void Simulation::write_history_row(double dt) {
 }
 
 void Simulation::write_checkpoint_now(const std::string& name) {
-  clock_.interface_travel = model_->interface_travel();
+  model_->record_model_clock(clock_);
   write_checkpoint(path(name), *mesh_, model_->checkpoint_fields(), clock_);
 }
 

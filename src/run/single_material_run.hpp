@@ -23,7 +23,7 @@ class SingleMaterialRun : public RunModel {
   std::vector<double> history_values() override;
   std::vector<PackField> checkpoint_fields() override;
   void restarted(const RunClock&) override {}
-  double interface_travel() const override { return 0; }
+  void record_model_clock(RunClock&) const override {}
   std::vector<CarriedPack> regrid_state() override { return {{solver_.conserved(), ProlongationSlope::limited, solver_.ghost_fill()}}; }
   void adopt_regridded_state(const std::vector<CarriedPack>& state, long steps) override;
   RefinementInputs refinement_inputs() override;

@@ -276,12 +276,17 @@ void GhostFluidSolver::step(double dt) {
   MPI_Allreduce(&local_speed, &speed, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   const double step_travel = speed * dt / spacing_;
   travel_cells_ += step_travel;
-  const bool scheduled = settings_.reinit_interval > 0 && steps_ % settings_.reinit_interval == 0;
+  // The schedule counts from the last reinitialization, whatever caused it: counted from the
+  // run's step, it followed a forced one by a step or two (void_collapse.xml: 128 of its 128).
+  ++steps_since_reinit_;
+  const bool scheduled = settings_.reinit_interval > 0 && steps_since_reinit_ >= settings_.reinit_interval;
   const bool travelled = travel_cells_ + step_travel > travel_limit_cells();
   if (scheduled || travelled) {
+    ++reinits_;
     if (!scheduled) ++travel_reinits_;
     levelsets_.reinitialize_all();
     travel_cells_ = 0;
+    steps_since_reinit_ = 0;
   }
   for (int m = 0; m < count(); ++m) solvers_[m]->react(0.5 * dt, levelsets_.phi(), m);
   // Current ghost bands (and levelset halos, after the clipping) for the next time step's

@@ -3,10 +3,10 @@
 // levelset moves with its own velocity in the same TVD-RK3 stages as the flow, and before
 // every stage every material's ghost band is filled from interface Riemann problems
 // (gfm/ghost_fluid_extension.hpp). After each step the levelsets are held apart (non-
-// penetration) and reinitialized to signed distances every reinit_interval steps, and sooner
-// when the interfaces may have travelled half a cell since the last reinitialization: the
-// levelset band beyond the ghost band holds the far state at rest and does not move, so the
-// interface must not come within ENO3's reach (3 cells) of it (see step()).
+// penetration) and reinitialized to signed distances at most reinit_interval steps after the
+// last reinitialization, and sooner when the interfaces may have travelled half a cell since
+// it: the levelset band beyond the ghost band holds the far state at rest and does not move,
+// so the interface must not come within ENO3's reach (3 cells) of it (see step()).
 //
 // Each pair of materials meets by its InterfaceLaw (gfm/interface_laws.hpp): bonded with a
 // cohesive strength, debonding for good where the interfacial tension exceeds it, or
@@ -81,15 +81,23 @@ class GhostFluidSolver {
   double stable_dt();
   void step(double dt);
   long steps() const { return steps_; }
-  // Steps taken before (a restart): the reinitialization schedule counts from them.
+  // Steps taken before (a restart, a regrid).
   void set_steps(long steps) { steps_ = steps; }
-  // How far (in cells, at most) the interfaces travelled since the last reinitialization;
-  // checkpoints carry it, so that a restart reinitializes where the run did.
+  // Where the next reinitialization stands: how far (in cells, at most) the interfaces
+  // travelled since the last one, and how many steps ago it was (the schedule counts from
+  // it). Checkpoints carry both, so that a restart reinitializes where the run did; a regrid,
+  // which reinitializes, sets them to 0.
   double interface_travel() const { return travel_cells_; }
-  void set_interface_travel(double cells) { travel_cells_ = cells; }
+  long steps_since_reinitialization() const { return steps_since_reinit_; }
+  void set_reinitialization_clock(double travel_cells, long steps_since) {
+    travel_cells_ = travel_cells;
+    steps_since_reinit_ = steps_since;
+  }
   // The travel that forces a reinitialization: the ghost band's depth less ENO3's reach.
   double travel_limit_cells() const { return band_.depth / spacing_ - eno3_ghosts; }
-  // How many reinitializations the travel forced before the schedule was due (a diagnostic).
+  // How many reinitializations the steps of this solver did, and how many of them the travel
+  // forced before the schedule was due (diagnostics).
+  long reinitializations() const { return reinits_; }
   long travel_reinitializations() const { return travel_reinits_; }
   // How many local patches material m's last step updated, and which (1: updated).
   int active_patch_count(int m) const;
@@ -133,8 +141,9 @@ class GhostFluidSolver {
   std::vector<IntView1> near_;        // per material: per patch, whether it reaches it (its set's flags)
   IntView1 interface_patches_;        // per patch, whether it may hold a ghost band this step
   long steps_ = 0;
-  double travel_cells_ = 0;  // see interface_travel()
-  long travel_reinits_ = 0;
+  double travel_cells_ = 0;     // see interface_travel()
+  long steps_since_reinit_ = 0;  // see steps_since_reinitialization()
+  long reinits_ = 0, travel_reinits_ = 0;
   // Whether the ghost bands match the state: true after fill_ghosts, which a caller that
   // writes the state must call before the next step.
   bool ghosts_current_ = false;
