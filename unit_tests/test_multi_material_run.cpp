@@ -207,24 +207,33 @@ TEST(MultiMaterialRun, VoidAndHotspotVolumesMeasureTheirAreas) {
 
 namespace {
 // The three-phase deck to 24 steps, then again restarted from its checkpoint of step 12: every
-// checkpointed value bit for bit, and the reinitialization's clock. Returns the travel the
-// checkpoint carried.
+// checkpointed value bit for bit, the reinitialization's clock, and the end-of-run line's count
+// of reinitializations. Returns the travel the checkpoint carried.
 double expect_restart_bit_for_bit(const std::string& name, int reinit_interval) {
-  std::ostringstream log;
   const auto deck = [&] {
     return testing_helpers::three_phase_deck(name)
         .set("Time/max_steps", 24)
         .set("Output/checkpoint_every", 12)
         .set("Levelsets/reinit_interval", reinit_interval);
   };
-  auto full = testing_helpers::run_deck(deck(), log);
+  std::ostringstream full_log;
+  auto full = testing_helpers::run_deck(deck(), full_log);
   EXPECT_EQ(full->clock().step, 24);
   const auto reference = testing_helpers::checkpoint_state(*full);
+  // The end-of-run line counts the steps' reinitializations: at interval 5, after steps 5, 10,
+  // 15 and 20; the travel (0.04 cells by step 24) forces none.
+  const std::string expected_count = reinit_interval == 5 ? "levelsets reinitialized 4 times, 0 forced by the interfaces' travel"
+                                                          : "levelsets reinitialized 0 times, 0 forced by the interfaces' travel";
+  if (rank() == 0) EXPECT_NE(full_log.str().find(expected_count), std::string::npos) << full_log.str();
   pbxshock::RunClock full_clock;
   full->model().record_model_clock(full_clock);
   const auto expect_resumed_equal = [&](const std::string& checkpoint, const std::string& what) {
-    auto resumed = testing_helpers::run_deck(deck().set("Output/restart_from", checkpoint), log);
+    std::ostringstream resumed_log;
+    auto resumed = testing_helpers::run_deck(deck().set("Output/restart_from", checkpoint), resumed_log);
     EXPECT_EQ(resumed->clock().step, 24) << what;
+    // Counted by this invocation: after steps 15 and 20 at interval 5.
+    const std::string resumed_count = reinit_interval == 5 ? "levelsets reinitialized 2 times" : "levelsets reinitialized 0 times";
+    if (rank() == 0) EXPECT_NE(resumed_log.str().find(resumed_count), std::string::npos) << what << ": " << resumed_log.str();
     EXPECT_EQ(resumed->clock().time, full->clock().time) << what;
     const auto again = testing_helpers::checkpoint_state(*resumed);
     EXPECT_EQ(again.size(), reference.size()) << what;

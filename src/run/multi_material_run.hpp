@@ -31,6 +31,9 @@ class MultiMaterialRun : public RunModel {
   std::vector<PackField> checkpoint_fields() override;
   void restarted(const RunClock& clock) override;
   void record_model_clock(RunClock& clock) const override;
+  ReinitializationCount reinitializations() const override {
+    return {solver_->reinitializations(), solver_->travel_reinitializations()};
+  }
   // A regrid carries every material's pack (limited), the levelsets (central, reinitialized
   // after the regrid) and the bond state (bit flags). The refinement criteria read the
   // composite density and keep every levelset's narrow band on the finest level.

@@ -63,6 +63,12 @@ struct RefinementInputs {
   Real interface_band = 0;
 };
 
+// How many times the steps reinitialized the levelsets, and how many of those the interfaces'
+// travel forced before the schedule was due (solver/ghost_fluid_solver.hpp).
+struct ReinitializationCount {
+  long total = 0, forced = 0;
+};
+
 class RunModel {
  public:
   virtual ~RunModel() = default;
@@ -95,6 +101,9 @@ class RunModel {
   // What the checkpoint's clock carries for the model beyond the step: where the levelsets'
   // reinitialization stands (RunClock; nothing with one material).
   virtual void record_model_clock(RunClock& clock) const = 0;
+  // This model's steps' reinitializations (none with one material; a regrid's own, which a
+  // new model does when it takes the state over, are not counted).
+  virtual ReinitializationCount reinitializations() const = 0;
 
   // Adaptive refinement (mesh/regrid.hpp): handles to the packs of state a regrid carries onto
   // the new leaves, each with its prolongation, and, on a model built anew on the regridded

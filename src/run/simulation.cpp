@@ -192,6 +192,9 @@ bool Simulation::regrid_mesh(bool carry_state) {
   RegridResult result = regrid(*mesh_, flags, packs, balanced);
   // The model holds the old mesh by reference: it goes first. The new one is built on the new
   // mesh, as a restart from a checkpoint of this step builds it.
+  const ReinitializationCount done = model_->reinitializations();
+  earlier_models_reinitializations_.total += done.total;
+  earlier_models_reinitializations_.forced += done.forced;
   model_.reset();
   mesh_ = std::move(result.mesh);
   model_ = make_model(*mesh_);
@@ -253,6 +256,11 @@ bool Simulation::load_drifted(const std::vector<int>& balanced, const std::vecto
   }
   const double share = total / double(now.size() - 1);
   return worst > (1.0 + load_drift_tolerance) * share;
+}
+
+std::string Simulation::reinitialization_text(const ReinitializationCount& c) {
+  return "levelsets reinitialized " + std::to_string(c.total) + " times, " + std::to_string(c.forced) +
+         " forced by the interfaces' travel";
 }
 
 std::string Simulation::regrid_share(const RunSummary& s) const {
@@ -462,10 +470,14 @@ RunSummary Simulation::run_steps() {
   summary.wall_seconds = wall_clock() - start;
   summary.cell_updates_per_second = summary.wall_seconds > 0 ? cell_updates_ / summary.wall_seconds : 0;
   summary.cell_updates = cell_updates_;
+  const ReinitializationCount last = model_->reinitializations();
+  summary.reinitializations = {earlier_models_reinitializations_.total + last.total,
+                               earlier_models_reinitializations_.forced + last.forced};
   if (is_root())
     log_ << "pbxshock: " << summary.stop_reason << " at t = " << std::setprecision(6) << clock_.time << " s after " << clock_.step << " steps ("
          << summary.steps << " in this run"
          << (config_.mesh.max_level > 0 ? "; " + regrid_share(summary) : std::string())
+         << (config_.materials.empty() ? std::string() : "; " + reinitialization_text(summary.reinitializations))
          << ") in " << std::fixed << std::setprecision(2) << summary.wall_seconds << " s, "
          << std::scientific << summary.cell_updates_per_second << " cell-updates/s" << std::defaultfloat
          << "\npbxshock: outputs in " << oc.directory << "/ (fields_*.h5 + .xmf, history.csv, "

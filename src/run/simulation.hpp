@@ -22,6 +22,7 @@ struct RunSummary {
   double cell_updates_per_second = 0;  // real cells updated per wall second, over every rank
   double cell_updates = 0;             // real cells updated by this invocation (a refined mesh's vary)
   double regrid_seconds = 0;           // wall time in regrids (scores, flags, regrid, new solver)
+  ReinitializationCount reinitializations;  // the levelsets', by this invocation's steps
   std::string stop_reason;
 };
 
@@ -80,6 +81,7 @@ class Simulation {
   std::string patches_per_level() const;  // "12/40/96": leaves on levels 0, 1, 2
   // "65 regrid checks took 0.52 s (3.1 %), 14 rebuilt the mesh (...)".
   std::string regrid_share(const RunSummary& s) const;
+  static std::string reinitialization_text(const ReinitializationCount& c);
   bool is_root() const { return mesh_->rank() == 0; }
   std::string path(const std::string& file) const { return config_.output.directory + "/" + file; }
 
@@ -93,6 +95,7 @@ class Simulation {
   long regrid_checks_ = 0, regrids_ = 0;  // in this invocation: regrids tried, and those that rebuilt the mesh
   double cell_updates_ = 0, progress_last_updates_ = 0;
   long steps_on_model_ = 0;  // steps the current model has taken (since the last regrid)
+  ReinitializationCount earlier_models_reinitializations_;  // of the models regrids replaced
   std::vector<double> last_patch_costs_;
   double progress_last_wall_ = 0, progress_last_time_ = 0;
 };

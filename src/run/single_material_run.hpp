@@ -24,6 +24,7 @@ class SingleMaterialRun : public RunModel {
   std::vector<PackField> checkpoint_fields() override;
   void restarted(const RunClock&) override {}
   void record_model_clock(RunClock&) const override {}
+  ReinitializationCount reinitializations() const override { return {}; }
   std::vector<CarriedPack> regrid_state() override { return {{solver_.conserved(), ProlongationSlope::limited, solver_.ghost_fill()}}; }
   void adopt_regridded_state(const std::vector<CarriedPack>& state, long steps) override;
   RefinementInputs refinement_inputs() override;
