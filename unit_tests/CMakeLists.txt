@@ -139,7 +139,9 @@ if(PBX_SANITIZE)
   # 725 s) are left out here: they run on 2 ranks in the OpenMP and Serial flavours and on one
   # rank under ASan, and the cases kept here still cross every MPI path under ASan (halo
   # exchange of several packs and levelsets, the reductions, checkpoints of split patches).
-  string(APPEND _mpi2_physics_filter -GhostFluid.RankAndPatchCountsDoNotChangeTheResult:Boundaries.SodAlongZIn3D:ElasticPlastic.PistonMatchesExactPack:MultiMaterialRun.ShippedCornerDeckRunsOnACoarseMesh)
+  # The reinitialization schedule's three tube runs take no MPI path that
+  # InterfaceTravel.AContactCarried... does not.
+  string(APPEND _mpi2_physics_filter -GhostFluid.RankAndPatchCountsDoNotChangeTheResult:Boundaries.SodAlongZIn3D:ElasticPlastic.PistonMatchesExactPack:MultiMaterialRun.ShippedCornerDeckRunsOnACoarseMesh:InterfaceTravel.TheScheduleCountsFromTheLastReinitializationWhateverCausedIt)
   set(_mpi2_physics_timeout 900)
 else()
   set(_mpi2_physics_timeout 300)
