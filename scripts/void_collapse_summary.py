@@ -3,8 +3,13 @@
 reaches the void, how fast its upstream surface moves, when the void closes, the peak
 temperature and the hotspot volumes, and the drift of the material's mass.
 
-- Arrival: the first probe sample at which the axis cell just above the void's initial top
-  pole has a pressure above half the largest the probe has seen by then.
+- Arrival: when the incident shock front reaches the void's initial top pole, extrapolated
+  from the front's path above it. The front is the lowest axis point above the pole with a
+  pressure above half the largest the probe has seen by then; its positions while it runs
+  from 2 D to D/2 above the pole (a steady shock, out of reach of the void's release) are
+  fitted by a line. (Timing the pressure at the cell just above the pole, as before, failed at
+  100 cells per D: the void's release arrives there before the shock's rise is complete, and
+  the pressure never reached half the shocked one.)
 - Upstream surface: the highest void cell on the mirror axis (probe `material` 0); its speed is
   a least-squares slope over the first 40 % of the time between arrival and closure.
 - Closure on the axis: the first sample with no void cell left on the axis. Collapse: the
@@ -48,6 +53,29 @@ def slope(ts, ys):
     return sum((t - mt) * (y - my) for t, y in zip(ts, ys)) / stt
 
 
+def shock_arrival(axis, y_pole, diameter):
+    """The time the incident shock front reaches y_pole (module docstring), or None."""
+    front_t, front_y, p_seen = [], [], 0.0
+    for t, cells in axis.items():
+        p_seen = max([p_seen] + [p for _, p, _ in cells])
+        if p_seen <= 0:
+            continue
+        shocked = [y for y, p, _ in cells if y > y_pole and p > 0.5 * p_seen]
+        if not shocked:
+            continue
+        y = min(shocked)
+        if y < y_pole + 0.5 * diameter:
+            break
+        if y <= y_pole + 2 * diameter:
+            front_t.append(t)
+            front_y.append(y)
+    if len(front_t) < 3:
+        return None
+    speed = slope(front_t, front_y)  # negative: the front runs down
+    mt, my = sum(front_t) / len(front_t), sum(front_y) / len(front_y)
+    return mt + (y_pole - my) / speed
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run", help="run directory (history.csv, probe_axis.csv, deck_defaulted.xml)")
@@ -65,13 +93,7 @@ def main():
     axis = read_axis(os.path.join(a.run, "probe_axis.csv"))
 
     y_pole = y_centre + radius
-    t_arrive, p_seen = None, 0.0
-    for t, cells in axis.items():
-        above = min((c for c in cells if c[0] > y_pole + dx), key=lambda c: c[0])
-        p_seen = max([p_seen] + [p for _, p, _ in cells])
-        if p_seen > 0 and above[1] > 0.5 * p_seen:
-            t_arrive = t
-            break
+    t_arrive = shock_arrival(axis, y_pole, 2 * radius)
     t_axis_closed = next((t for t, cells in axis.items() if t_arrive and t > t_arrive
                           and not any(m == 0 for _, _, m in cells)), None)
     v0 = h["void_volume"][0]
