@@ -67,6 +67,11 @@ struct RefinementInputs {
 // travel forced before the schedule was due (solver/ghost_fluid_solver.hpp).
 struct ReinitializationCount {
   long total = 0, forced = 0;
+  ReinitializationCount& operator+=(const ReinitializationCount& other) {
+    total += other.total;
+    forced += other.forced;
+    return *this;
+  }
 };
 
 class RunModel {

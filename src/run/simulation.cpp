@@ -192,9 +192,7 @@ bool Simulation::regrid_mesh(bool carry_state) {
   RegridResult result = regrid(*mesh_, flags, packs, balanced);
   // The model holds the old mesh by reference: it goes first. The new one is built on the new
   // mesh, as a restart from a checkpoint of this step builds it.
-  const ReinitializationCount done = model_->reinitializations();
-  earlier_models_reinitializations_.total += done.total;
-  earlier_models_reinitializations_.forced += done.forced;
+  earlier_models_reinitializations_ += model_->reinitializations();
   model_.reset();
   mesh_ = std::move(result.mesh);
   model_ = make_model(*mesh_);
@@ -470,9 +468,8 @@ RunSummary Simulation::run_steps() {
   summary.wall_seconds = wall_clock() - start;
   summary.cell_updates_per_second = summary.wall_seconds > 0 ? cell_updates_ / summary.wall_seconds : 0;
   summary.cell_updates = cell_updates_;
-  const ReinitializationCount last = model_->reinitializations();
-  summary.reinitializations = {earlier_models_reinitializations_.total + last.total,
-                               earlier_models_reinitializations_.forced + last.forced};
+  summary.reinitializations = earlier_models_reinitializations_;
+  summary.reinitializations += model_->reinitializations();
   if (is_root())
     log_ << "pbxshock: " << summary.stop_reason << " at t = " << std::setprecision(6) << clock_.time << " s after " << clock_.step << " steps ("
          << summary.steps << " in this run"
