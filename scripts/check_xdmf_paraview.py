@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Opens a pbxshock XDMF sidecar with ParaView's XDMF (Xdmf2) reader and checks that every
-field arrives with the same range as in the HDF5 file (read independently with h5py), and
-that it holds every patch's cells (on a refined mesh: every level's).
+field arrives with the same range and the same values as in the HDF5 file (read independently
+with h5py), and that it holds every patch's cells at its size (on a refined mesh: every
+level's). Values are compared as sorted lists over all cells, because ParaView's block order
+need not be the file's patch order.
 Exit 0 when they agree, 1 when not. Needs Debian's python3-paraview.
 
 usage: check_xdmf_paraview.py fields_NNNNNN.xmf
@@ -12,6 +14,7 @@ import sys
 import h5py
 import numpy as np
 from paraview.simple import XDMFReader, servermanager
+from vtkmodules.util.numpy_support import vtk_to_numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from pbx_fields import read_fields  # noqa: E402
@@ -20,7 +23,7 @@ xmf = sys.argv[1]
 reader = XDMFReader(FileNames=[xmf])
 reader.UpdatePipeline()
 data = servermanager.Fetch(reader)
-ranges, cells, extents = {}, 0, []
+ranges, values, cells, extents = {}, {}, 0, []
 it = data.NewIterator()
 it.InitTraversal()
 while not it.IsDoneWithTraversal():
@@ -34,11 +37,13 @@ while not it.IsDoneWithTraversal():
         name = cd.GetArrayName(a)
         old = ranges.get(name, (np.inf, -np.inf))
         ranges[name] = (min(old[0], lo), max(old[1], hi))
+        values.setdefault(name, []).append(vtk_to_numpy(cd.GetArray(a)).ravel())
     it.GoToNextItem()
 h5 = os.path.splitext(xmf)[0] + ".h5"
 fields, _ = read_fields(h5)  # on a refined mesh resampled to its finest grid: same ranges
 with h5py.File(h5, "r") as f:
     leaf_cells = next(iter(f["fields"].values())).size  # every patch's interior, every level
+    file_values = {name: np.sort(d[...].ravel()) for name, d in f["fields"].items()}
     n = np.array(f.attrs["patch_cells"], dtype=float)
     patch_sizes = f["patches/dx"][...] * n
 # Every patch at its level's size: the extents of the grids ParaView built against n * dx per
@@ -59,7 +64,12 @@ for name, v in fields.items():
     got = ranges.get(name, (np.nan, np.nan))
     lo, hi = np.nanmin(v), np.nanmax(v)
     match = np.allclose(got, (lo, hi), rtol=1e-12, atol=0)
-    ok = ok and match
-    print(f"  {name:26s} ParaView [{got[0]:.10g}, {got[1]:.10g}]  HDF5 [{lo:.10g}, {hi:.10g}]  {'ok' if match else 'DIFFER'}")
+    # Every cell's value (sorted, NaN last in both): the file's own patches, not resampled.
+    read = np.sort(np.concatenate(values.get(name, [np.empty(0)])))
+    expected = file_values.get(name, np.empty(0))
+    same_values = read.shape == expected.shape and np.allclose(read, expected, rtol=1e-12, atol=0, equal_nan=True)
+    ok = ok and match and same_values
+    print(f"  {name:26s} ParaView [{got[0]:.10g}, {got[1]:.10g}]  HDF5 [{lo:.10g}, {hi:.10g}]  "
+          f"{'ok' if match else 'DIFFER'}, {read.size} values {'ok' if same_values else 'DIFFER'}")
 print("MATCH" if ok else "DIFFER")
 sys.exit(0 if ok else 1)

@@ -2,7 +2,8 @@
 # Installs everything pbxshock needs on a fresh Debian 12 machine:
 #  - Debian packages (compilers, MPI, HDF5, GoogleTest, Google Benchmark, Python plotting,
 #    the Serial-only binary Trilinos used by the "serial" and "sanitize" build flavours, and
-#    clang with its libFuzzer runtime for the deck fuzzer);
+#    clang with its libFuzzer runtime for the deck fuzzer, and ParaView's Python module, with
+#    which ctest checks that ParaView opens the XDMF sidecars);
 #  - an OpenMP+Serial Trilinos subset (Kokkos, KokkosKernels, Teuchos, Tpetra) built from
 #    Debian's own bookworm source package into a cache prefix, reused when present.
 # Why build from source: Debian's binary Kokkos has only the Serial backend.
@@ -23,7 +24,8 @@ PKGS=(build-essential cmake dpkg-dev
       libtrilinos-epetra-dev libtrilinos-kokkos-kernels-dev
       libgtest-dev libbenchmark-dev
       clang libclang-rt-14-dev
-      python3-numpy python3-matplotlib python3-h5py)
+      python3-numpy python3-matplotlib python3-h5py
+      python3-paraview)
 
 missing=()
 for p in "${PKGS[@]}"; do

@@ -149,8 +149,8 @@ endif()
 add_test(NAME mpi2.physics_tests COMMAND ${PBX_MPIEXEC} ${PBX_MPI_FLAGS} $<TARGET_FILE:pbxshock_tests>
          --gtest_filter=${_mpi2_physics_filter})
 set_tests_properties(mpi2.physics_tests PROPERTIES TIMEOUT ${_mpi2_physics_timeout} ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false" PROCESSORS 2)
-# ParaView opens the XDMF sidecars (only where Debian's python3-paraview is installed; it is
-# not a build dependency).
+# ParaView opens the XDMF sidecars. scripts/setup_deps.sh installs Debian's python3-paraview;
+# a build without it (it is not needed to compile) registers none of these tests.
 execute_process(COMMAND /usr/bin/python3 -c "import paraview.simple" RESULT_VARIABLE PBX_NO_PARAVIEW OUTPUT_QUIET ERROR_QUIET)
 if(PBX_NO_PARAVIEW EQUAL 0)
   add_test(NAME cross.paraview_reads_xdmf COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_xdmf_paraview.py
@@ -160,6 +160,11 @@ if(PBX_NO_PARAVIEW EQUAL 0)
   add_test(NAME cross.paraview_reads_refined_xdmf COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_xdmf_paraview.py
            ${CMAKE_CURRENT_BINARY_DIR}/cross_refined_reference/fields_000001.xmf)
   set_tests_properties(cross.paraview_reads_refined_xdmf PROPERTIES FIXTURES_REQUIRED cross_refined_reference TIMEOUT 300)
+  # Three phases on 2 levels: per-material fields (NaN outside their material), the composite
+  # fields, `material`, `debonded`, both levelsets and `level`.
+  add_test(NAME cross.paraview_reads_three_phase_refined_xdmf COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_xdmf_paraview.py
+           ${CMAKE_CURRENT_BINARY_DIR}/cross_three_phase_refined_reference/fields_000001.xmf)
+  set_tests_properties(cross.paraview_reads_three_phase_refined_xdmf PROPERTIES FIXTURES_REQUIRED cross_three_phase_refined_reference TIMEOUT 300)
 else()
   message(STATUS "pbxshock: python3-paraview not found; the ParaView XDMF test is not registered")
 endif()
