@@ -10,6 +10,7 @@
 //    included) and its energy.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -18,6 +19,8 @@
 #include <utility>
 
 #include "exact_riemann.hpp"
+#include "io/hdf5_patch_file.hpp"
+#include "mesh/weighted_partition.hpp"
 #include "gas_box.hpp"
 #include "run_helpers.hpp"
 #include "test_paths.hpp"
@@ -408,4 +411,21 @@ TEST(AdaptiveRun, ReactingPatchesWeighMoreInThePartition) {
     const int n = sim->mesh().tree().size();
     EXPECT_NE(part[1], n / 2) << "rank 1 starts at gid " << part[1] << " of " << n;
   }
+
+  // The final checkpoint stores every patch's cost, and a restart partitions by it (before
+  // 2026-12-25 it took the block partition until its first regrid had measured the costs).
+  const std::string checkpoint = test_output_path("adaptive_reacting/checkpoint_000008.h5");
+  const std::vector<double> stored = pbxshock::read_patch_costs(checkpoint);
+  ASSERT_EQ(stored.size(), costs.size());
+  // One rank never rebuilt its model: the stored costs are those measured over the 8 steps.
+  if (nranks == 1) EXPECT_EQ(stored, local);
+  EXPECT_EQ(*std::min_element(stored.begin(), stored.end()), 64.0);
+  EXPECT_GT(*std::max_element(stored.begin(), stored.end()), 1.5 * 64.0);
+  auto resumed = testing_helpers::run_deck(deck.set("Time/max_steps", 9)
+                                               .set("Output/restart_from", checkpoint)
+                                               .set("Output/directory", test_output_path("adaptive_reacting_resumed")),
+                                           log);
+  EXPECT_EQ(resumed->regrids(), 0);  // step 9: no regrid has repartitioned it
+  EXPECT_EQ(resumed->mesh().partition(), pbxshock::partition_by_weight(stored, nranks));
+  if (nranks > 1) EXPECT_NE(resumed->mesh().partition()[1], resumed->mesh().tree().size() / 2);
 }

@@ -29,7 +29,8 @@ std::vector<PackField> conserved_checkpoint_fields(const Pack5& u, const std::st
   return f;
 }
 
-void write_checkpoint(const std::string& path, const Mesh& mesh, const std::vector<PackField>& fields, const RunClock& c) {
+void write_checkpoint(const std::string& path, const Mesh& mesh, const std::vector<PackField>& fields, const RunClock& c,
+                      const std::vector<double>& patch_costs) {
   // Write to a temporary name and rename only once every rank has written and closed its part
   // without error: a crash or a failed write mid-way never touches the last good checkpoint.
   const std::string tmp = path + ".partial";
@@ -37,7 +38,8 @@ void write_checkpoint(const std::string& path, const Mesh& mesh, const std::vect
     write_patch_file(tmp, mesh, fields,
                      {{"time", c.time}, {"step", double(c.step)}, {"next_field_time", c.next_field_time},
                       {"field_index", double(c.field_index)}, {"interface_travel", c.interface_travel},
-                      {"steps_since_reinitialization", double(c.steps_since_reinitialization)}, {"checkpoint_format", 1.0}});
+                      {"steps_since_reinitialization", double(c.steps_since_reinitialization)}, {"checkpoint_format", 1.0}},
+                     patch_costs);
   } catch (const RunError&) {
     if (mesh.rank() == 0) std::remove(tmp.c_str());  // frees the space a full disk needs
     throw;

@@ -26,8 +26,11 @@ struct RunClock {
 // Writes `path` + ".partial" and renames it to `path` when every rank has written its part, so
 // a checkpoint_NNNNNN.h5 is always complete; a failed write removes the .partial and leaves
 // the previous checkpoints as they were. Collective; throws RunError naming the file.
-// `fields` are every dataset the run's state needs (RunModel::checkpoint_fields).
-void write_checkpoint(const std::string& path, const Mesh& mesh, const std::vector<PackField>& fields, const RunClock& clock);
+// `fields` are every dataset the run's state needs (RunModel::checkpoint_fields);
+// `patch_costs` each local patch's measured cost per step (RunModel::patch_costs), by which a
+// restart on several ranks partitions a refined mesh.
+void write_checkpoint(const std::string& path, const Mesh& mesh, const std::vector<PackField>& fields, const RunClock& clock,
+                      const std::vector<double>& patch_costs = {});
 RunClock read_checkpoint(const std::string& path, const Mesh& mesh, const std::vector<PackField>& fields);
 
 // Every variable of a conserved pack: the five hydro ones by name (conserved_density, ...),

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <stdexcept>
 
 #include "core/error.hpp"
 #include "core/mpi_broadcast.hpp"
@@ -257,10 +258,23 @@ Handle open_patches_group(FileOp& op, const Handle& file, const std::string& pat
   return Handle(patches_id, H5Gclose, Handle::object, op);
 }
 
+// The patch count of a file: the rows of /patches/level.
+hsize_t patch_rows(FileOp& op, const Handle& patches, const std::string& path) {
+  hsize_t total = 0;
+  const hid_t id = H5Dopen2(patches.id(), "level", H5P_DEFAULT);
+  if (id < 0) throw RunError("restart: dataset level is missing in " + path);
+  Handle dset(id, H5Dclose, Handle::object, op);
+  Handle space(op.run("making the dataspace of level", [&] { return H5Dget_space(dset.id()); }), H5Sclose, Handle::memory,
+               op);
+  if (H5Sget_simple_extent_ndims(space.id()) != 1) throw RunError("restart: level has the wrong rank in " + path);
+  op.run("reading the dimensions of level", [&] { return H5Sget_simple_extent_dims(space.id(), &total, nullptr); });
+  return total;
+}
+
 }  // namespace
 
 void write_patch_file(const std::string& path, const Mesh& mesh, const std::vector<PackField>& fields,
-                      const std::map<std::string, double>& attributes) {
+                      const std::map<std::string, double>& attributes, const std::vector<double>& patch_costs) {
   QuietHdf5 quiet;
   const auto& s = mesh.shape();
   const Rows rows = local_rows(mesh);
@@ -308,6 +322,11 @@ void write_patch_file(const std::string& path, const Mesh& mesh, const std::vect
   write_rows(op, patches.id(), "logical_location", H5T_NATIVE_LLONG, {rows.total, 3}, rows.first, rows.count, loc.data());
   write_rows(op, patches.id(), "x0", H5T_NATIVE_DOUBLE, {rows.total, 3}, rows.first, rows.count, x0.data());
   write_rows(op, patches.id(), "dx", H5T_NATIVE_DOUBLE, {rows.total, 3}, rows.first, rows.count, dx.data());
+  if (!patch_costs.empty()) {
+    if (patch_costs.size() != size_t(mesh.num_local()))
+      throw std::invalid_argument("write_patch_file: one cost per local patch is needed");
+    write_rows(op, patches.id(), "cost", H5T_NATIVE_DOUBLE, {rows.total}, rows.first, rows.count, patch_costs.data());
+  }
   patches.close(op, "closing group patches");
 
   // Fields: copy each pack to the host once, then the interior of each variable.
@@ -344,16 +363,7 @@ std::vector<LogicalLocation> read_patch_locations(const std::string& path) {
   FileOp op(path, "read");
   Handle file = open_checkpoint(op, path);
   Handle patches = open_patches_group(op, file, path);
-  hsize_t total = 0;
-  {
-    const hid_t id = H5Dopen2(patches.id(), "level", H5P_DEFAULT);
-    if (id < 0) throw RunError("restart: dataset level is missing in " + path);
-    Handle dset(id, H5Dclose, Handle::object, op);
-    Handle space(op.run("making the dataspace of level", [&] { return H5Dget_space(dset.id()); }), H5Sclose,
-                 Handle::memory, op);
-    if (H5Sget_simple_extent_ndims(space.id()) != 1) throw RunError("restart: level has the wrong rank in " + path);
-    op.run("reading the dimensions of level", [&] { return H5Sget_simple_extent_dims(space.id(), &total, nullptr); });
-  }
+  const hsize_t total = patch_rows(op, patches, path);
   std::vector<double> level(total), lx(3 * total);
   read_rows(op, patches.id(), "level", {total}, 0, total, level.data());
   read_rows(op, patches.id(), "logical_location", {total, 3}, 0, total, lx.data());
@@ -363,6 +373,18 @@ std::vector<LogicalLocation> read_patch_locations(const std::string& path) {
     for (int d = 0; d < 3; ++d) leaves[p].lx[d] = long(lx[3 * p + d]);
   }
   return leaves;
+}
+
+std::vector<double> read_patch_costs(const std::string& path) {
+  QuietHdf5 quiet;
+  FileOp op(path, "read");
+  Handle file = open_checkpoint(op, path);
+  Handle patches = open_patches_group(op, file, path);
+  if (H5Lexists(patches.id(), "cost", H5P_DEFAULT) <= 0) return {};
+  const hsize_t total = patch_rows(op, patches, path);
+  std::vector<double> costs(total);
+  read_rows(op, patches.id(), "cost", {total}, 0, total, costs.data());
+  return costs;
 }
 
 std::map<std::string, double> read_patch_file(const std::string& path, const Mesh& mesh,

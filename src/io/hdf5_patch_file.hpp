@@ -19,9 +19,11 @@ struct PackField {
   int var;
 };
 
-// Writes a field file. Scalars go in as double attributes on the root group.
+// Writes a field file. Scalars go in as double attributes on the root group. patch_costs, when
+// not empty, is each local patch's measured cost per step (mesh/patch_costs.hpp), written as
+// /patches/cost: a restart on several ranks partitions the patches by it.
 void write_patch_file(const std::string& path, const Mesh& mesh, const std::vector<PackField>& fields,
-                      const std::map<std::string, double>& attributes);
+                      const std::map<std::string, double>& attributes, const std::vector<double>& patch_costs = {});
 
 // Reads the named fields' interior cells back into packs (checkpoint restart) and returns the
 // root attributes. Throws RunError if the file's patch layout differs from `mesh`.
@@ -32,5 +34,9 @@ std::map<std::string, double> read_patch_file(const std::string& path, const Mes
 // reads them all). A restart builds its mesh's tree from them. Throws InputError if the file
 // cannot be opened.
 std::vector<LogicalLocation> read_patch_locations(const std::string& path);
+
+// Every patch's cost per step in a patch file (/patches/cost), in its row order; empty when the
+// file has none (a field dump, or a checkpoint written before 2026-12-25). Collective, as above.
+std::vector<double> read_patch_costs(const std::string& path);
 
 }  // namespace pbxshock

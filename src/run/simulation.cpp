@@ -95,8 +95,10 @@ void Simulation::allocate() {
   // allocations make no MPI calls, so every rank reaches the agreement below.
   std::string failure;
   try {
+    ReplicatedForest tree = initial_tree();
+    const std::vector<int> partition = restart_partition(tree.size());
     mesh_ = std::make_unique<Mesh>(config_.mesh, config_.boundaries, mpi_rank(), mpi_size(), halo_layout(config_),
-                                   initial_tree());
+                                   std::move(tree), partition);
     model_ = make_model(*mesh_);
   } catch (const std::exception& e) {
     // std::bad_alloc from the host containers; Kokkos turns its own failed allocation into a
@@ -126,6 +128,17 @@ ReplicatedForest Simulation::initial_tree() const {
                      e.what() + "); restart with the deck that wrote it (Mesh and its max_level as they were)");
   }
   return tree;
+}
+
+std::vector<int> Simulation::restart_partition(int patches) const {
+  // A refined run partitions its patches by their measured cost at every regrid; a restart
+  // does so from the costs its checkpoint stored, as the run it continues had them. Without
+  // them (one rank, no refinement, a checkpoint older than 2026-12-25): the block partition.
+  const std::string& from = config_.output.restart_from;
+  if (from.empty() || config_.mesh.max_level == 0 || mpi_size() == 1) return {};
+  const std::vector<double> costs = read_patch_costs(from);
+  if (int(costs.size()) != patches) return {};
+  return partition_by_weight(costs, mpi_size());
 }
 
 std::unique_ptr<RunModel> Simulation::make_model(Mesh& mesh) const {
@@ -352,7 +365,7 @@ void Simulation::write_history_row(double dt) {
 
 void Simulation::write_checkpoint_now(const std::string& name) {
   model_->record_model_clock(clock_);
-  write_checkpoint(path(name), *mesh_, model_->checkpoint_fields(), clock_);
+  write_checkpoint(path(name), *mesh_, model_->checkpoint_fields(), clock_, model_->patch_costs(steps_on_model_));
 }
 
 void Simulation::sample_probes() {

@@ -61,6 +61,9 @@ class Simulation {
   void progress_line(double dt, double wall_now);
   // The tree a run starts on: the deck's root patches, or a restart's checkpoint's leaves.
   ReplicatedForest initial_tree() const;
+  // The owners of a restart's `patches` patches (Mesh's partition argument; empty: the block
+  // partition).
+  std::vector<int> restart_partition(int patches) const;
   std::unique_ptr<RunModel> make_model(Mesh& mesh) const;
   // Adaptive refinement (Mesh/max_level > 0): one regrid by the Refinement criteria, the
   // model rebuilt on the new mesh, with its state carried over (or not: the initial state is
