@@ -17,6 +17,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <map>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -24,12 +26,16 @@
 #include "io/checkpoint.hpp"
 #include "input/deck_reader.hpp"
 #include "io/output_directory.hpp"
+#include "mesh/flux_correction_plan.hpp"
+#include "mesh/halo_plan.hpp"
 #include "mesh/mesh.hpp"
 #include "run/memory_estimate.hpp"
 #include "run/preflight.hpp"
 #include "run/simulation.hpp"
 #include "run_command.hpp"
+#include "run_helpers.hpp"
 #include "test_paths.hpp"
+#include "three_phase_deck.hpp"
 
 using testing_helpers::DeckBuilder;
 using testing_helpers::small_deck;
@@ -50,30 +56,63 @@ int world_size() {
 }
 
 // Live bytes of Kokkos allocations while the callbacks are installed.
+// By label too, to tell which estimate item is off when a test fails.
 struct ViewLedger {
   static inline int64_t live = 0;
-  static void allocate(Kokkos_Profiling_SpaceHandle, const char*, const void*, uint64_t size) { live += int64_t(size); }
-  static void deallocate(Kokkos_Profiling_SpaceHandle, const char*, const void*, uint64_t size) { live -= int64_t(size); }
+  static inline std::map<std::string, int64_t> by_label;
+  static void allocate(Kokkos_Profiling_SpaceHandle, const char* label, const void*, uint64_t size) {
+    live += int64_t(size);
+    by_label[label] += int64_t(size);
+  }
+  static void deallocate(Kokkos_Profiling_SpaceHandle, const char* label, const void*, uint64_t size) {
+    live -= int64_t(size);
+    if ((by_label[label] -= int64_t(size)) == 0) by_label.erase(label);
+  }
 };
 
-// Bytes of the Kokkos Views a Simulation of `deck` holds once constructed.
-double views_allocated_by(const Teuchos::ParameterList& deck) {
+// Bytes of the Kokkos Views a Simulation of `deck` holds once constructed, and the patches it
+// then holds on this rank (a refined deck's initial regrids change them).
+struct Allocated {
+  double bytes = 0;
+  int local_patches = 0;
+  pbxshock::MeshTableSizes tables, counted;  // as built, and as counted on its tree
+  std::map<std::string, int64_t> by_label;
+};
+
+// The two sides of a mismatch, for the failure message.
+std::string itemised(const Allocated& a, const pbxshock::MemoryEstimate& e) {
+  std::ostringstream o;
+  o << "allocated views by label:\n";
+  for (const auto& [label, bytes] : a.by_label) o << "  " << label << " " << bytes << "\n";
+  o << "estimated views:\n";
+  for (const auto& item : e.items)
+    if (item.view && !item.transient) o << "  " << item.what << " " << item.bytes << "\n";
+  return o.str();
+}
+Allocated views_allocated_by(const Teuchos::ParameterList& deck) {
   Teuchos::ParameterList defaulted;
   const auto config = pbxshock::read_run_config(deck, &defaulted);
   std::ostringstream log;
   // (get_callbacks/set_callbacks would restore a loaded tool's callbacks, but their EventSet
   // copy crashes in this Kokkos; the tests load no tool.)
   ViewLedger::live = 0;
+  ViewLedger::by_label.clear();
   Kokkos::Tools::Experimental::set_allocate_data_callback(ViewLedger::allocate);
   Kokkos::Tools::Experimental::set_deallocate_data_callback(ViewLedger::deallocate);
-  int64_t live = 0;
+  Allocated a;
   {
     pbxshock::Simulation sim(config, defaulted, log);
-    live = ViewLedger::live;
+    a.bytes = double(ViewLedger::live);
+    a.by_label = ViewLedger::by_label;
+    a.local_patches = sim.mesh().num_local();
+    a.tables = sim.mesh().table_sizes();
+    const pbxshock::Mesh& m = sim.mesh();
+    pbxshock::count_halo_tables(m.replicated_tree(), m.partition(), m.shape(), m.boundaries(), m.rank(), a.counted);
+    pbxshock::count_flux_correction_tables(m.replicated_tree(), m.partition(), m.shape(), m.rank(), a.counted);
   }
   Kokkos::Tools::Experimental::set_allocate_data_callback(nullptr);
   Kokkos::Tools::Experimental::set_deallocate_data_callback(nullptr);
-  return double(live);
+  return a;
 }
 
 pbxshock::MemoryEstimate estimate_for(const Teuchos::ParameterList& deck) {
@@ -131,7 +170,7 @@ std::vector<Case> estimate_cases() {
 // halo buffers are empty; on more, the estimate bounds them from above).
 TEST(MemoryEstimate, ViewsMatchWhatTheRunAllocates) {
   for (auto& c : estimate_cases()) {
-    const double measured = views_allocated_by(c.deck.list());
+    const double measured = views_allocated_by(c.deck.list()).bytes;
     const double estimated = estimate_for(c.deck.list()).views();
     ASSERT_GT(measured, 0) << c.name << ": the Kokkos allocation callbacks saw nothing";
     if (world_size() == 1) {
@@ -139,6 +178,53 @@ TEST(MemoryEstimate, ViewsMatchWhatTheRunAllocates) {
     } else {
       EXPECT_GE(estimated, measured) << c.name;
       EXPECT_LE(estimated, 1.3 * measured) << c.name;
+    }
+  }
+}
+
+// The estimate of a deck's whole run (estimate_run_memory): with Materials, and on a refined
+// mesh after its initial regrids, for the patches it then holds. A regrid checks that figure,
+// for the new patch count, before it allocates (Simulation::regrid_memory_text).
+TEST(MemoryEstimate, RunEstimateMatchesMaterialsAndRefinedMeshes) {
+  std::vector<Case> cases;
+  cases.push_back({"three_phase", testing_helpers::three_phase_deck("estimate_three_phase")});
+  cases.push_back({"refined_gas", testing_helpers::periodic_blast_deck("estimate_refined_gas")
+                                      .set("Mesh/patch_cells_x", 8)
+                                      .set("Mesh/patch_cells_y", 8)
+                                      .set("Mesh/max_level", 2)
+                                      .set("Refinement/density_jump", 0.15)});
+  cases.push_back({"refined_three_phase", testing_helpers::three_phase_deck("estimate_refined_three_phase")
+                                              .set("Mesh/patch_cells_x", 16)
+                                              .set("Mesh/patch_cells_y", 16)
+                                              .set("Mesh/max_level", 1)});
+  for (auto& c : cases) {
+    const auto config = pbxshock::read_run_config(c.deck.list());
+    const Allocated a = views_allocated_by(c.deck.list());
+    ASSERT_GT(a.bytes, 0) << c.name;
+    if (config.mesh.max_level > 0) {  // the initial regrids did refine
+      long patches = a.local_patches;
+      MPI_Allreduce(MPI_IN_PLACE, &patches, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+      EXPECT_GT(double(patches), pbxshock::mesh_patches(config.mesh)) << c.name;
+    }
+    // The tables as a regrid's check counts them on a tree, against those the mesh built.
+    EXPECT_EQ(a.counted.ghost_entries, a.tables.ghost_entries) << c.name;
+    EXPECT_EQ(a.counted.prolongations, a.tables.prolongations) << c.name;
+    EXPECT_EQ(a.counted.coarse_cells, a.tables.coarse_cells) << c.name;
+    EXPECT_EQ(a.counted.flux_entries, a.tables.flux_entries) << c.name;
+    EXPECT_EQ(a.counted.flux_sends, a.tables.flux_sends) << c.name;
+    if (c.name == "refined_gas") {  // the case with coarse-fine faces
+      EXPECT_GT(a.tables.prolongations, 0);
+      EXPECT_GT(a.tables.flux_entries, 0);
+    }
+    const pbxshock::MemoryEstimate e = pbxshock::estimate_run_memory(config, world_size(), a.local_patches, &a.tables);
+    const double estimated = e.views();
+    std::cout << c.name << ": " << a.local_patches << " patches on this rank, views " << a.bytes << " bytes, estimated "
+              << estimated << std::endl;
+    if (world_size() == 1) {
+      EXPECT_EQ(estimated, a.bytes) << c.name << "\n" << itemised(a, e);
+    } else {
+      EXPECT_GE(estimated, a.bytes) << c.name;
+      EXPECT_LE(estimated, 1.3 * a.bytes) << c.name;
     }
   }
 }

@@ -55,6 +55,21 @@ std::vector<CoarseFineFace> coarse_fine_faces(const Forest& tree, const PatchSha
 
 }  // namespace
 
+void count_flux_correction_tables(const Forest& tree, const std::vector<int>& partition, const PatchShape& shape, int rank,
+                                  MeshTableSizes& sizes) {
+  // The walks of build_flux_correction_plan, counted: an entry per coarse-fine face cell of
+  // this rank's patches, a send per one of another rank's whose fine side is this rank's.
+  sizes.flux_entries = sizes.flux_sends = 0;
+  if (tree.max_level() == 0) return;
+  for (int gid = 0; gid < tree.size(); ++gid) {
+    const bool mine = gid >= partition[rank] && gid < partition[rank + 1];
+    for (const CoarseFineFace& f : coarse_fine_faces(tree, shape, gid)) {
+      if (mine) ++sizes.flux_entries;
+      else if (owner_of(partition, f.fine_gid) == rank) ++sizes.flux_sends;
+    }
+  }
+}
+
 FluxCorrectionPlan build_flux_correction_plan(const Forest& tree, const std::vector<int>& partition,
                                               const PatchShape& shape, int rank) {
   FluxCorrectionPlan plan;

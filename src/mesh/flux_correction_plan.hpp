@@ -17,6 +17,11 @@ namespace pbxshock {
 FluxCorrectionPlan build_flux_correction_plan(const Forest& tree, const std::vector<int>& partition,
                                               const PatchShape& shape, int rank);
 
+// The flux-correction lengths build_flux_correction_plan would give `rank` (MeshTableSizes'
+// last two), without building it.
+void count_flux_correction_tables(const Forest& tree, const std::vector<int>& partition, const PatchShape& shape, int rank,
+                                  MeshTableSizes& sizes);
+
 // Ships the fine face means this rank owes, then corrects its coarse cells' rates du
 // (patch, var, k, j, i) at coarse-fine faces. faces: this rank's boundary face fluxes of the
 // material, stored by the flux sweeps of the same stage. Collective over the ranks the plan

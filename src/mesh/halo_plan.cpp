@@ -200,6 +200,17 @@ PatchGhosts patch_ghosts(const Forest& tree, const PatchShape& s, const Boundary
 
 }  // namespace
 
+void count_halo_tables(const Forest& tree, const std::vector<int>& partition, const PatchShape& shape,
+                       const BoundaryConditions& bc, int rank, MeshTableSizes& sizes) {
+  sizes.ghost_entries = sizes.prolongations = sizes.coarse_cells = 0;
+  for (int gid = partition[rank]; gid < partition[rank + 1]; ++gid) {
+    const PatchGhosts ghosts = patch_ghosts(tree, shape, bc, gid);
+    sizes.ghost_entries += long(ghosts.copies.size());
+    sizes.prolongations += long(ghosts.prolongs.size());
+    sizes.coarse_cells += ghosts.coarse_cells;
+  }
+}
+
 HaloPlan build_halo_plan(const Forest& tree, const std::vector<int>& partition, const PatchShape& shape,
                          const BoundaryConditions& bc, int rank, const VarLayout& vars) {
   const int nvar = vars.nvar;

@@ -8,6 +8,11 @@ namespace pbxshock {
 HaloPlan build_halo_plan(const Forest& tree, const std::vector<int>& partition, const PatchShape& shape,
                          const BoundaryConditions& bc, int rank, const VarLayout& vars);
 
+// The ghost-map lengths build_halo_plan would give `rank` (MeshTableSizes' first three), without
+// building it: a regrid's memory check sizes the new mesh by them.
+void count_halo_tables(const Forest& tree, const std::vector<int>& partition, const PatchShape& shape,
+                       const BoundaryConditions& bc, int rank, MeshTableSizes& sizes);
+
 // Fills all ghost cells of `u`: packs and exchanges off-rank cells over MPI, then runs the
 // one ghost-fill kernel for on-rank copies, received cells and physical boundaries.
 void exchange_halos(HaloPlan& plan, const Pack5& u, GhostLayers layers = GhostLayers::all);

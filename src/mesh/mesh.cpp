@@ -88,6 +88,16 @@ void Mesh::repartition(const std::vector<int>& partition) {
   build_local_patches();
 }
 
+MeshTableSizes Mesh::table_sizes() const {
+  MeshTableSizes t;
+  t.ghost_entries = long(halo_.map.entries.extent(0));
+  t.prolongations = long(halo_.map.prolongations.extent(0));
+  t.coarse_cells = vars_.nvar > 0 ? long(halo_.map.coarse_buffer.extent(0)) / vars_.nvar : 0;
+  t.flux_entries = long(flux_correction_.map.entries.extent(0));
+  t.flux_sends = long(flux_correction_.send_entries.extent(0));
+  return t;
+}
+
 void Mesh::build_local_patches() {
   local_gids_.clear();
   geometry_.clear();

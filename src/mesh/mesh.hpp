@@ -57,6 +57,16 @@ struct FluxCorrectionPlan {
   bool has_work() const { return map.size() > 0 || send_entries.extent(0) > 0; }
 };
 
+// The lengths of a rank's halo and flux-correction tables, which on a refined mesh depend on
+// the tree's shape, not only on the patch count: ghost-map entries (copied ghost cells and
+// coarse-buffer cells), prolonged ghost cells, coarse-buffer cells, flux-correction entries
+// and sends. The memory estimate sizes a refined mesh's views by them (run/memory_estimate.hpp).
+struct MeshTableSizes {
+  long ghost_entries = 0, prolongations = 0, coarse_cells = 0;
+  long flux_entries = 0, flux_sends = 0;
+  bool flux_work() const { return flux_entries > 0 || flux_sends > 0; }
+};
+
 // The forest of spec's root patches, all of them leaves, that may refine to spec.max_level,
 // with the boundaries' periodic directions.
 ReplicatedForest root_forest(const MeshSpec& spec, const BoundaryConditions& bc);
@@ -88,6 +98,8 @@ class Mesh {
   const VarLayout& vars() const { return vars_; }
   // nranks + 1 offsets: rank r owns gids [partition()[r], partition()[r + 1]).
   const std::vector<int>& partition() const { return partition_; }
+  // The lengths of this rank's tables as built.
+  MeshTableSizes table_sizes() const;
   int rank() const { return rank_; }
   int num_local() const { return int(local_gids_.size()); }
   const std::vector<int>& local_gids() const { return local_gids_; }

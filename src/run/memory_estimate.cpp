@@ -7,9 +7,12 @@
 #include <cstdio>
 #include <map>
 
+#include "amr/flux_correction.hpp"
 #include "core/variables.hpp"
+#include "flux/transported_variables.hpp"
 #include "ghost/ghost_map.hpp"
 #include "mesh/replicated_forest.hpp"
+#include "output/composite_fields.hpp"
 #include "output/derived_fields.hpp"
 #include "stress/stress_rate.hpp"
 
@@ -66,7 +69,7 @@ long patches_of_rank(long total, int nranks, int rank) {
 }
 
 MemoryEstimate estimate_memory(const MeshSpec& mesh, const MaterialModel& material, const std::vector<ProbeSpec>& probes,
-                               int nranks, double np) {
+                               int nranks, double np, const MeshTableSizes* tables) {
   double cells = 1, interior = 1;  // per patch, with ghosts and without
   for (int d = 0; d < 3; ++d) {
     const double n = d < mesh.dim ? mesh.patch_cells[d] : 1;
@@ -101,14 +104,29 @@ MemoryEstimate estimate_memory(const MeshSpec& mesh, const MaterialModel& materi
   host("patch tree", e.patches * (sizeof(LogicalLocation) + hash_node_bytes(sizeof(std::pair<const LogicalLocation, int>))));
   host("patch geometry", np * (sizeof(int) + sizeof(PatchGeometry)));
   view("patch geometry views", view_bytes(np * 3 * real) + view_bytes(np * real));  // dx and the cell volume
-  const double entries = np * ghosts;
-  // + piston velocities and inflow states, and the prolongation table and coarse buffer of a
-  // refined mesh (empty on the uniform mesh every run has today).
+  // A uniform mesh copies every ghost cell and prolongs none.
+  MeshTableSizes uniform;
+  uniform.ghost_entries = long(np * ghosts);
+  const MeshTableSizes& t = tables ? *tables : uniform;
+  const double entries = double(t.ghost_entries);
+  // + piston velocities and inflow states, the prolongation table and the coarse buffer (the
+  // halo layout's values per cell: this material's with one).
   view("ghost map", view_bytes(entries * ghost_col::count * sizeof(int)) + view_bytes(6 * real) + view_bytes(12 * real) +
-                        2 * view_bytes(0));
-  // The flux correction plan: its entry and send lists, empty on a uniform mesh (its
-  // buffers are allocated only where messages are).
-  view("flux correction plan", 2 * view_bytes(0));
+                        view_bytes(double(t.prolongations) * prolong_col::count * sizeof(int)) +
+                        view_bytes(double(t.coarse_cells) * nvar * real));
+  // The flux correction plan: its entry and send lists (its buffers are allocated only where
+  // messages are); with work, the boundary face fluxes of every direction the solver stores.
+  view("flux correction plan", view_bytes(double(t.flux_entries) * flux_fix_col::count * sizeof(int)) +
+                                   view_bytes(double(t.flux_sends) * flux_send_col::count * sizeof(int)));
+  if (t.flux_work()) {
+    // (patch, side, transported variable, a, b): a and b the cells across the direction, as
+    // boundary_face_fluxes (flux/split_flux_divergence.hpp) shapes them.
+    auto n = [&](int d) { return d < mesh.dim ? double(mesh.patch_cells[d]) : 1.0; };
+    double faces = 0;
+    for (int d = 0; d < mesh.dim; ++d)
+      faces += view_bytes(np * 2 * transported_variables(material.vars).count * (d == 0 ? n(1) : n(0)) * (d == 2 ? n(1) : n(2)) * real);
+    view("flux correction faces", faces);
+  }
   const double remote = nranks > 1 ? entries : 0;  // upper bound
   view("halo buffers", view_bytes(remote * 3 * sizeof(int)) + 2 * view_bytes(remote * nvar * real));
   // While the plan is built: its entry list on the host (vector growth may double it), the
@@ -140,8 +158,8 @@ MemoryEstimate estimate_memory(const MeshSpec& mesh, const MaterialModel& materi
   return e;
 }
 
-MemoryEstimate estimate_run_memory(const RunConfig& c, int nranks, double np) {
-  if (c.materials.empty()) return estimate_memory(c.mesh, c.material, c.output.probes, nranks, np);
+MemoryEstimate estimate_run_memory(const RunConfig& c, int nranks, double np, const MeshTableSizes* tables) {
+  if (c.materials.empty()) return estimate_memory(c.mesh, c.material, c.output.probes, nranks, np, tables);
   // Several materials: the mesh, halo and probe items of the widest material, then each
   // material's solver and output packs, the levelsets and the composite output.
   const MaterialModel* widest = &c.materials[0].model;
@@ -149,15 +167,17 @@ MemoryEstimate estimate_run_memory(const RunConfig& c, int nranks, double np) {
     if (m.model.vars.nvar > widest->vars.nvar) widest = &m.model;
   MemoryEstimate e;
   const char* per_material[] = {"conserved state", "levelset", "RK3 stages", "cell temperatures", "cell conductivities", "cell viscosities",
-                                "output fields"};
-  double composite_fields = 1;  // the material id, then at most every material's fields
+                                "patch chemistry substeps", "flux correction faces", "output fields"};
+  std::vector<std::vector<OutputField>> material_fields;
   for (const auto& m : c.materials) {
-    const MemoryEstimate one = estimate_memory(c.mesh, m.model, {}, nranks, np);
+    const MemoryEstimate one = estimate_memory(c.mesh, m.model, {}, nranks, np, tables);
     for (const char* what : per_material)
       if (one.item(what) > 0) e.items.push_back({m.name + ": " + what, one.item(what), true, false});
-    composite_fields += double(output_fields(m.model).size());
+    material_fields.push_back(output_fields(m.model));
   }
-  const MemoryEstimate shared = estimate_memory(c.mesh, *widest, c.output.probes, nranks, np);
+  std::vector<std::vector<int>> composite_map;
+  const double composite_fields = double(composite_field_list(material_fields, composite_map).size());
+  const MemoryEstimate shared = estimate_memory(c.mesh, *widest, c.output.probes, nranks, np, tables);
   e.patches = shared.patches;
   e.local_patches = shared.local_patches;
   for (const auto& item : shared.items) {
@@ -165,13 +185,28 @@ MemoryEstimate estimate_run_memory(const RunConfig& c, int nranks, double np) {
     for (const char* what : per_material) solver_item = solver_item || item.what == what;
     if (!solver_item) e.items.push_back(item);
   }
-  // Levelsets: the field, its stage start, rate and pre-reinitialization copy per material;
-  // one material's velocity; the composite output fields.
+  // Levelsets: the field, its stage start, rate and distance estimate per material; one
+  // material's velocity; the composite output fields (the union of the materials' fields and
+  // the material id) and which material field each one takes.
   const double cells = shared.item("conserved state") / (widest->vars.nvar * sizeof(Real));
-  const double nmat = double(c.materials.size());
-  e.items.push_back({"levelsets", 4 * nmat * cells * sizeof(Real), true, false});
-  e.items.push_back({"levelset velocity", c.mesh.dim * cells * sizeof(Real), true, false});
-  e.items.push_back({"composite output fields", composite_fields * cells * sizeof(Real), true, false});
+  const double nmat = double(c.materials.size()), real = sizeof(Real), id = sizeof(int);
+  auto view = [&](const std::string& what, double bytes) { e.items.push_back({what, bytes, true, false}); };
+  view("levelsets", 4 * nmat * cells * real);
+  view("levelset velocity", c.mesh.dim * cells * real);
+  view("composite output fields", (composite_fields + 1) * cells * real);
+  // A View's span is rounded up to 8 bytes (the map's ints, measured by the unit test).
+  view("composite field map", std::ceil(nmat * composite_fields * id / 8) * 8);
+  // The ghost-fluid solver: the interface laws' state and its copy before the contact closure,
+  // the levelsets' copy before it, the debonded field the run writes, and the small tables:
+  // every material's piston inflow (12 values) and far state (the widest material's count),
+  // the patch lists (near each material and its active ids, near an interface, near a contour
+  // twice) and the levelsets' cell-centre origins (3 per patch).
+  view("interface laws' state", 2 * cells * real);
+  view("levelsets before contact closure", nmat * cells * real);
+  view("debonded field", cells * real);
+  const double list = view_bytes(np * id);
+  view("ghost-fluid tables", nmat * view_bytes(12 * real) + view_bytes(nmat * widest->vars.nvar * real) +
+                                 (2 * nmat + 3) * list + view_bytes(np * 3 * real));
   return e;
 }
 

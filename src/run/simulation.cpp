@@ -23,6 +23,8 @@
 #include "io/text_file.hpp"
 #include "io/xdmf.hpp"
 #include "amr/refinement_indicator.hpp"
+#include "mesh/flux_correction_plan.hpp"
+#include "mesh/halo_plan.hpp"
 #include "mesh/patch_costs.hpp"
 #include "mesh/refinement_flags.hpp"
 #include "mesh/regrid.hpp"
@@ -187,7 +189,7 @@ bool Simulation::regrid_mesh(bool carry_state) {
   if (!changes && !load_drifted(balanced, costs)) return false;
   // A regrid that would not fit in memory stops the run here, with the state of this step
   // kept in a checkpoint, rather than ending in the kernel's OOM killer mid-regrid.
-  if (const std::string memory = regrid_memory_text(balanced, trial.size(), carry_state); !memory.empty()) {
+  if (const std::string memory = regrid_memory_text(trial, balanced, carry_state); !memory.empty()) {
     std::string where;
     if (carry_state) {
       const std::string checkpoint = numbered("checkpoint", clock_.step, ".h5");
@@ -215,13 +217,20 @@ bool Simulation::regrid_mesh(bool carry_state) {
   return true;
 }
 
-std::string Simulation::regrid_memory_text(const std::vector<int>& partition, int new_patches, bool running) const {
+std::string Simulation::regrid_memory_text(const ReplicatedForest& tree, const std::vector<int>& partition,
+                                           bool running) const {
   // The old solver is dropped before the new one is built, but the carried state (a copy of
   // every conserved pack, on the new mesh) lives through both: the growth is the new
-  // estimate, plus that copy, less what this rank holds now.
+  // estimate, plus that copy, less what this rank holds now. Both with their meshes' own
+  // halo and flux-correction tables: the new ones counted on the new tree.
   const int r = mpi_rank();
-  const double now = estimate_run_memory(config_, mpi_size(), double(mesh_->num_local())).per_rank();
-  const MemoryEstimate next = estimate_run_memory(config_, mpi_size(), double(partition[r + 1] - partition[r]));
+  const int new_patches = tree.size();
+  const MeshTableSizes held_tables = mesh_->table_sizes();
+  MeshTableSizes new_tables;
+  count_halo_tables(tree, partition, mesh_->shape(), mesh_->boundaries(), r, new_tables);
+  count_flux_correction_tables(tree, partition, mesh_->shape(), r, new_tables);
+  const double now = estimate_run_memory(config_, mpi_size(), double(mesh_->num_local()), &held_tables).per_rank();
+  const MemoryEstimate next = estimate_run_memory(config_, mpi_size(), double(partition[r + 1] - partition[r]), &new_tables);
   double carried = 0;
   const std::string state = "conserved state";
   for (const MemoryItem& item : next.items)

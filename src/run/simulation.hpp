@@ -72,10 +72,10 @@ class Simulation {
   // mesh is kept as it is.
   bool regrid_mesh(bool carry_state);
   std::vector<int> regrid_flags();
-  // Collective: "" when the regrid to `new_patches` patches, split by `partition`, fits in the
+  // Collective: "" when the regrid to `tree`'s patches, split by `partition`, fits in the
   // memory each node has left, else the message (run/preflight.hpp, regrid_memory_problem);
   // running: a regrid between steps, not the initial refinement.
-  std::string regrid_memory_text(const std::vector<int>& partition, int new_patches, bool running) const;
+  std::string regrid_memory_text(const ReplicatedForest& tree, const std::vector<int>& partition, bool running) const;
   // Whether the current partition's dearest rank carries more than (1 + tolerance) times its
   // share of `costs` (by gid), so that moving to `balanced` is worth a new solver.
   static constexpr double load_drift_tolerance = 0.1;
