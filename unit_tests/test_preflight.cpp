@@ -56,15 +56,21 @@ int world_size() {
 }
 
 // Live bytes of Kokkos allocations while the callbacks are installed.
-// By label too, to tell which estimate item is off when a test fails.
+// By label too, to tell which estimate item is off when a test fails. Kokkos' own runtime
+// buffers (labels "Kokkos::...": the Serial space's team scratch, which it allocates the first
+// time a kernel asks for it and keeps) belong to the library, not to the run, and are left
+// out, as the estimate leaves out the libraries' memory (docs/output.md).
 struct ViewLedger {
   static inline int64_t live = 0;
   static inline std::map<std::string, int64_t> by_label;
+  static bool kokkos_own(const char* label) { return std::string(label).rfind("Kokkos::", 0) == 0; }
   static void allocate(Kokkos_Profiling_SpaceHandle, const char* label, const void*, uint64_t size) {
+    if (kokkos_own(label)) return;
     live += int64_t(size);
     by_label[label] += int64_t(size);
   }
   static void deallocate(Kokkos_Profiling_SpaceHandle, const char* label, const void*, uint64_t size) {
+    if (kokkos_own(label)) return;
     live -= int64_t(size);
     if ((by_label[label] -= int64_t(size)) == 0) by_label.erase(label);
   }
