@@ -24,9 +24,10 @@ namespace {
 // adds 8 bytes and rounds to 16. Each node also has about one 8-byte bucket slot.
 double hash_node_bytes(double value_bytes) { return std::ceil((8 + value_bytes + 8 + 8) / 16) * 16 + 8; }
 
-// Kokkos' allocation for a View: its span, and 128 bytes for an empty one (this Kokkos still
-// makes an allocation record for it; measured by the unit test's allocation callbacks).
-double view_bytes(double bytes) { return bytes > 0 ? bytes : 128; }
+// Kokkos' allocation for a View: its span rounded up to 8 bytes (51 ints take 208), and 128
+// bytes for an empty one (this Kokkos still makes an allocation record for it; both measured
+// by the unit test's allocation callbacks).
+double view_bytes(double bytes) { return bytes > 0 ? std::ceil(bytes / 8) * 8 : 128; }
 
 // HydroSolver allocates cell temperatures when conduction or the melt switch needs them
 // (needs_temperature in src/solver/hydro_solver.cpp; the unit test catches a divergence).
@@ -194,8 +195,7 @@ MemoryEstimate estimate_run_memory(const RunConfig& c, int nranks, double np, co
   view("levelsets", 4 * nmat * cells * real);
   view("levelset velocity", c.mesh.dim * cells * real);
   view("composite output fields", (composite_fields + 1) * cells * real);
-  // A View's span is rounded up to 8 bytes (the map's ints, measured by the unit test).
-  view("composite field map", std::ceil(nmat * composite_fields * id / 8) * 8);
+  view("composite field map", view_bytes(nmat * composite_fields * id));
   // The ghost-fluid solver: the interface laws' state and its copy before the contact closure,
   // the levelsets' copy before it, the debonded field the run writes, and the small tables:
   // every material's piston inflow (12 values) and far state (the widest material's count),
