@@ -203,6 +203,17 @@ TEST(MemoryEstimate, RunEstimateMatchesMaterialsAndRefinedMeshes) {
                                               .set("Mesh/patch_cells_x", 16)
                                               .set("Mesh/patch_cells_y", 16)
                                               .set("Mesh/max_level", 1)});
+  // Coarse and fine patches side by side: the levelset bands refine the rows of patches about
+  // the crystal surface and the pore (a buffer of 3 cells, not of one patch), and the patches
+  // of the binder above stay coarse, so
+  // the coarse buffers, prolongations and flux-correction lists of several materials count.
+  cases.push_back({"refined_three_phase_coarse_fine", testing_helpers::three_phase_deck("estimate_refined_three_phase_cf")
+                                                          .set("Mesh/cells_x", 64)
+                                                          .set("Mesh/cells_y", 64)
+                                                          .set("Mesh/patch_cells_x", 16)
+                                                          .set("Mesh/patch_cells_y", 16)
+                                                          .set("Mesh/max_level", 1)
+                                                          .set("Refinement/buffer_cells", 3)});
   for (auto& c : cases) {
     const auto config = pbxshock::read_run_config(c.deck.list());
     const Allocated a = views_allocated_by(c.deck.list());
@@ -218,9 +229,13 @@ TEST(MemoryEstimate, RunEstimateMatchesMaterialsAndRefinedMeshes) {
     EXPECT_EQ(a.counted.coarse_cells, a.tables.coarse_cells) << c.name;
     EXPECT_EQ(a.counted.flux_entries, a.tables.flux_entries) << c.name;
     EXPECT_EQ(a.counted.flux_sends, a.tables.flux_sends) << c.name;
-    if (c.name == "refined_gas") {  // the case with coarse-fine faces
-      EXPECT_GT(a.tables.prolongations, 0);
-      EXPECT_GT(a.tables.flux_entries, 0);
+    if (c.name == "refined_gas" || c.name == "refined_three_phase_coarse_fine") {
+      // The cases with coarse-fine faces (on some rank: on 2, one may hold fine patches only).
+      long tables[3] = {a.tables.prolongations, a.tables.coarse_cells, a.tables.flux_entries};
+      MPI_Allreduce(MPI_IN_PLACE, tables, 3, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+      EXPECT_GT(tables[0], 0) << c.name << ": prolongations";
+      EXPECT_GT(tables[1], 0) << c.name << ": coarse buffer cells";
+      EXPECT_GT(tables[2], 0) << c.name << ": flux-correction entries";
     }
     const pbxshock::MemoryEstimate e = pbxshock::estimate_run_memory(config, world_size(), a.local_patches, &a.tables);
     const double estimated = e.views();
