@@ -87,7 +87,9 @@ def main():
     radius = deck(f"Geometry/{a.pore}/radius")
     y_centre = deck(f"Geometry/{a.pore}/y")
     width = deck("Mesh/x_max") - deck("Mesh/x_min")
-    dx = width / deck("Mesh/cells_x")
+    # The void's surface is on the finest level of a refined mesh (the levelset band refines
+    # to Mesh/max_level), so its cell size sets the cells per D and the drift bound.
+    dx = width / (deck("Mesh/cells_x") * 2 ** deck("Mesh/max_level"))
     up = deck("Boundary/piston_speed")
     h = read_history(os.path.join(a.run, "history.csv"))
     axis = read_axis(os.path.join(a.run, "probe_axis.csv"))
