@@ -205,8 +205,8 @@ TEST(MemoryEstimate, RunEstimateMatchesMaterialsAndRefinedMeshes) {
                                               .set("Mesh/max_level", 1)});
   // Coarse and fine patches side by side: the levelset bands refine the rows of patches about
   // the crystal surface and the pore (a buffer of 3 cells, not of one patch), and the patches
-  // of the binder above stay coarse, so
-  // the coarse buffers, prolongations and flux-correction lists of several materials count.
+  // of the binder above stay coarse, so the coarse buffers, prolongations and flux-correction
+  // lists of several materials count.
   cases.push_back({"refined_three_phase_coarse_fine", testing_helpers::three_phase_deck("estimate_refined_three_phase_cf")
                                                           .set("Mesh/cells_x", 64)
                                                           .set("Mesh/cells_y", 64)
