@@ -114,6 +114,9 @@ TEST(BadDecks, EachIsRejectedWithItsOwnMessage) {
       {"buffer_too_thin", deck("buffer_too_thin").set("Mesh/max_level", 1).set("Refinement/buffer_cells", 2).xml(),
        "Refinement/buffer_cells: 2 cells is less than a front may cross between two regrids (Time/cfl 0.5 x "
        "regrid_every 5)"},
+      {"temperature_reference_above", deck("temperature_reference_above").set("Mesh/max_level", 1)
+                                          .set("Refinement/temperature", 600.0).set("Refinement/temperature_reference", 700.0).xml(),
+       "Refinement/temperature_reference: 700 K is not below Refinement/temperature 600 K"},
   };
   ASSERT_GE(cases.size(), 10u);
   for (const auto& c : cases) expect_rejected(c);

@@ -78,6 +78,14 @@ TEST(RefinementCriteria, ScoresAreTheLargestExcessOverEachThreshold) {
   c.pressure_field = -1;
   scores = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), refinement_scores(s, fields, fields, c));
   EXPECT_NEAR(scores(1), 1.5, 1e-12);
+  // The temperature measured from a reference at the ambient 300 K: (T - 300) / (600 - 300).
+  // Patch 1's hot cell scores (900 - 300) / 300 = 2, and patch 2, all at 300 K, 0, below any
+  // coarsening fraction. From 0 K it scored 0.5, above the default fraction of 0.25: a patch at
+  // the ambient temperature could never coarsen.
+  c.temperature_reference = 300;
+  scores = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), refinement_scores(s, fields, fields, c));
+  EXPECT_NEAR(scores(1), 2.0, 1e-12);
+  EXPECT_EQ(scores(2), 0.0);
 }
 
 TEST(RefinementCriteria, LevelsetNarrowBandsScoreForTheFinestLevel) {

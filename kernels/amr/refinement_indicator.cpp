@@ -29,7 +29,9 @@ RefinementScores refinement_scores_and_hot_cells(const PatchShape& s, const Pack
   const Real band = c.interface_band;
   par_for("refinement_scores", interior_box(np, s), KOKKOS_LAMBDA(int p, int k, int j, int i) {
     Real score = 0;
-    if (crit.temperature_field >= 0) score = fields(p, crit.temperature_field, k, j, i) / crit.temperature;
+    if (crit.temperature_field >= 0)
+      score = (fields(p, crit.temperature_field, k, j, i) - crit.temperature_reference) /
+              (crit.temperature - crit.temperature_reference);
     for (int m = 0; m < nphi; ++m)
       if (math::fabs(phi(p, m, k, j, i)) < band) score = math::fmax(score, Real(2));
     for (int d = 0; d < dim; ++d) {

@@ -18,7 +18,13 @@ struct RefinementCriteria {
   int density_var = -1, pressure_field = -1, temperature_field = -1;
   Real density_jump = 0;   // relative: |rho_a - rho_b| / min(rho_a, rho_b)
   Real pressure_jump = 0;  // Pa: |p_a - p_b|
-  Real temperature = 0;    // K: T itself
+  Real temperature = 0;    // K: T above it refines
+  // K: where the temperature's score is 0. The score (T - reference) / (temperature - reference)
+  // is above 1 where T is above the threshold, and below a coarsening fraction f where T is
+  // within f of the threshold's excess over the reference. Scored as T / temperature, the
+  // ambient 298 K scored 0.37 against a threshold of 800 K, above the default f of 0.25, so no
+  // patch ever coarsened (docs/refinement.md).
+  Real temperature_reference = 0;
   // The levelsets (patch, component, k, j, i) whose narrow bands must lie on the finest level:
   // a cell where some |phi| < interface_band scores 2 (empty or 0: off). The ghost-fluid
   // method needs every interface there (solver/ghost_fluid_solver.hpp).

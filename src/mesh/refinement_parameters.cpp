@@ -22,8 +22,14 @@ ListSpec refinement_parameters() {
       .real("pressure_jump", 0, "Pa", "Pressure difference between neighbouring cells of a patch above which it is "
             "refined (0: off). Unlike the density, the pressure is compared inside patches only.", 0)
       .real("temperature", 0, "K", "Temperature above which a patch is refined (hotspots, reaction fronts; 0: off).", 0)
+      .real("temperature_reference", 298.15, "K", "The temperature criterion measures from here: a cell scores "
+            "(T - temperature_reference) / (temperature - temperature_reference), so it refines above temperature "
+            "and lets its patch coarsen below temperature_reference + coarsen_fraction x (temperature - "
+            "temperature_reference). Set it to the unheated material's temperature. (Scored as T / temperature, "
+            "a threshold below 4 x the ambient 298 K never let a patch coarsen.) Must be below temperature.", 0)
       .real("coarsen_fraction", 0.25, "", "A patch may be coarsened when every criterion is below this fraction of "
-            "its threshold (hysteresis between refining and coarsening).", 0, 1, true, true)
+            "its threshold (hysteresis between refining and coarsening; for the temperature, of its excess over "
+            "temperature_reference).", 0, 1, true, true)
       .integer("buffer_cells", 0, "Buffer around the cells above a threshold, in cells of their patch's level: a "
                "patch touching a refined one refines with it only if such a cell lies within buffer_cells of it. 0: "
                "every patch that touches it (a buffer of one whole patch). A front crosses at most cfl cells per "
@@ -46,6 +52,11 @@ RefinementSpec read_refinement(const Teuchos::ParameterList& p, const MeshSpec& 
   r.density_jump = p.get<double>("density_jump");
   r.pressure_jump = p.get<double>("pressure_jump");
   r.temperature = p.get<double>("temperature");
+  r.temperature_reference = p.get<double>("temperature_reference");
+  if (r.temperature > 0 && !(r.temperature_reference < r.temperature))
+    throw InputError("Refinement/temperature_reference: " + number_text(r.temperature_reference) +
+                     " K is not below Refinement/temperature " + number_text(r.temperature) +
+                     " K; the criterion refines above temperature and measures from temperature_reference");
   r.coarsen_fraction = p.get<double>("coarsen_fraction");
   r.buffer_cells = p.get<int>("buffer_cells");
   if (r.buffer_cells > 0 && double(r.buffer_cells) < cfl * double(r.regrid_every))

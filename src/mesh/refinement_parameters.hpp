@@ -16,6 +16,7 @@ struct RefinementSpec {
   double density_jump = 0.1;    // relative jump between neighbouring cells (0: off)
   double pressure_jump = 0;     // Pa (0: off)
   double temperature = 0;       // K (0: off)
+  double temperature_reference = 298.15;  // K: where the temperature's score is 0
   double coarsen_fraction = 0.25;  // a patch is released below this fraction of every threshold
   int buffer_cells = 0;         // buffer around hot cells, in cells (0: one whole patch)
   bool has_box = false;         // a static region kept on the finest level

@@ -153,7 +153,11 @@ std::vector<int> Simulation::regrid_flags() {  // every patch's, by gid
   RefinementCriteria c;
   if (r.density_jump > 0) c.density_var = cons::density, c.density_jump = r.density_jump;
   if (r.pressure_jump > 0) c.pressure_field = field_index("pressure"), c.pressure_jump = r.pressure_jump;
-  if (r.temperature > 0) c.temperature_field = field_index("temperature"), c.temperature = r.temperature;
+  if (r.temperature > 0) {
+    c.temperature_field = field_index("temperature");
+    c.temperature = r.temperature;
+    c.temperature_reference = r.temperature_reference;
+  }
   model_->compute_output_fields();
   const RefinementInputs in = model_->refinement_inputs();
   if (c.density_var >= 0) c.density_var = in.density_var;
