@@ -11,24 +11,12 @@ run (Mesh/max_level), where the void's surface is.
     python3 scripts/void_collapse_resolution.py RUN_DIR [RUN_DIR ...] -o out.png
 """
 import argparse
-import csv
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from pbx_deck import read_deck, save_figure  # noqa: E402
-
-
-def read_history(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
-
-
-def cells_per_diameter(deck, pore):
-    width = deck("Mesh/x_max") - deck("Mesh/x_min")
-    dx = width / (deck("Mesh/cells_x") * 2 ** deck("Mesh/max_level"))
-    return 2 * deck(f"Geometry/{pore}/radius") / dx
+from void_collapse_summary import finest_cell_size, read_history  # noqa: E402
 
 
 def main():
@@ -42,7 +30,8 @@ def main():
     runs = []
     for d in a.runs:
         h = read_history(os.path.join(d, "history.csv"))
-        n = cells_per_diameter(read_deck(os.path.join(d, "deck_defaulted.xml")), a.pore)
+        deck = read_deck(os.path.join(d, "deck_defaulted.xml"))
+        n = 2 * deck(f"Geometry/{a.pore}/radius") / finest_cell_size(deck)
         runs.append((n, d, h))
     runs.sort(key=lambda r: r[0])
     hot = [k for k in runs[0][2] if k.startswith("hotspot_volume_")]

@@ -31,6 +31,13 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from pbx_deck import read_deck, save_figure  # noqa: E402
 
 
+def finest_cell_size(deck):
+    """The cell size along x on the finest level: the void's surface is there on a refined
+    mesh (the levelset band refines to Mesh/max_level), so it sets the cells per D."""
+    width = deck("Mesh/x_max") - deck("Mesh/x_min")
+    return width / (deck("Mesh/cells_x") * 2 ** deck("Mesh/max_level"))
+
+
 def read_history(path):
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
@@ -87,9 +94,7 @@ def main():
     radius = deck(f"Geometry/{a.pore}/radius")
     y_centre = deck(f"Geometry/{a.pore}/y")
     width = deck("Mesh/x_max") - deck("Mesh/x_min")
-    # The void's surface is on the finest level of a refined mesh (the levelset band refines
-    # to Mesh/max_level), so its cell size sets the cells per D and the drift bound.
-    dx = width / (deck("Mesh/cells_x") * 2 ** deck("Mesh/max_level"))
+    dx = finest_cell_size(deck)  # also the drift bound's
     up = deck("Boundary/piston_speed")
     h = read_history(os.path.join(a.run, "history.csv"))
     axis = read_axis(os.path.join(a.run, "probe_axis.csv"))
