@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <random>
 
 #include "core/error.hpp"
@@ -183,6 +184,46 @@ TEST(CoarseFineGhosts, DeepGhostBandOfTheGhostFluidMethodIsExactToo) {
   expect_every_kind(mesh);
   expect_exact_everywhere(mesh, cons::count);
   EXPECT_LT(mesh.halo().map.stencil_prolongations, long(mesh.halo().map.prolongations.extent(0)));
+}
+
+TEST(CoarseFineGhosts, ProlongationGroupsHoldOneParentsGhostCellsEach) {
+  // The fill prolongs a group of rows at a time from one stencil (ghost_map.hpp), so every row
+  // of a group must share the patch, the parent and its neighbours' slots, and a group must not
+  // straddle the stencil layers' rows and the deeper ones. Six ghost layers and the default
+  // outflow sides, with the refinement reaching the domain's edges: each zero-gradient side
+  // maps all six layers beyond it onto one child, so some parents serve more rows than a
+  // group holds and are split.
+  const int rank = world_rank(), nranks = world_size();
+  MeshSpec spec = unit_box(2, 4, 12);
+  spec.ghost_layers = 6;
+  const ReplicatedForest tree = refined_forest(2, 4, 0.0, 0.5, 0.0, 0.25);
+  ASSERT_TRUE(tree.is_balanced());
+  Mesh mesh(spec, BoundaryConditions(), rank, nranks, VarLayout(), tree);
+  const GhostMap& map = mesh.halo().map;
+  auto p = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), map.prolongations);
+  auto g = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), map.prolongation_groups);
+  const long rows = long(p.extent(0)), groups = long(g.extent(0));
+  long bad = 0, split = 0, shared = 0;
+  std::map<std::pair<bool, int>, int> groups_of_parent;  // (deeper layers, parent slot)
+  for (long n = 0; n < groups; ++n) {
+    const long first = g(n), end = n + 1 < groups ? g(n + 1) : rows;
+    bad += end <= first || end - first > prolongation_group_rows;
+    bad += (n < map.stencil_prolongation_groups) != (first < map.stencil_prolongations);
+    bad += (n < map.stencil_prolongation_groups) != (end <= map.stencil_prolongations);
+    for (long r = first + 1; r < end; ++r)
+      for (int c = 0; c < prolong_col::count; ++c)
+        if (c != prolong_col::dst_cell && c != prolong_col::child && c != prolong_col::ops) bad += p(r, c) != p(first, c);
+    shared += end - first > 1;
+    if (++groups_of_parent[{first >= map.stencil_prolongations, p(first, prolong_col::parent)}] > 1) {
+      ++split;  // a parent's rows continue here only after a full group
+      bad += g(n) - g(n - 1) != prolongation_group_rows || p(first - 1, prolong_col::parent) != p(first, prolong_col::parent);
+    }
+  }
+  bad += rows > 0 && (groups == 0 || g(0) != 0);
+  EXPECT_EQ(sum_over_ranks(bad), 0);
+  EXPECT_GT(sum_over_ranks(shared), 0) << "no group shares its stencil";
+  EXPECT_GT(sum_over_ranks(split), 0) << "no parent served more rows than a group holds";
+  expect_every_kind(mesh);
 }
 
 TEST(CoarseFineGhosts, LinearFieldIsExactForEveryEntryKindIn3D) {

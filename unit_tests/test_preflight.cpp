@@ -226,16 +226,21 @@ TEST(MemoryEstimate, RunEstimateMatchesMaterialsAndRefinedMeshes) {
     // The tables as a regrid's check counts them on a tree, against those the mesh built.
     EXPECT_EQ(a.counted.ghost_entries, a.tables.ghost_entries) << c.name;
     EXPECT_EQ(a.counted.prolongations, a.tables.prolongations) << c.name;
+    EXPECT_EQ(a.counted.prolongation_groups, a.tables.prolongation_groups) << c.name;
     EXPECT_EQ(a.counted.coarse_cells, a.tables.coarse_cells) << c.name;
     EXPECT_EQ(a.counted.flux_entries, a.tables.flux_entries) << c.name;
     EXPECT_EQ(a.counted.flux_sends, a.tables.flux_sends) << c.name;
     if (c.name == "refined_gas" || c.name == "refined_three_phase_coarse_fine") {
       // The cases with coarse-fine faces (on some rank: on 2, one may hold fine patches only).
-      long tables[3] = {a.tables.prolongations, a.tables.coarse_cells, a.tables.flux_entries};
-      MPI_Allreduce(MPI_IN_PLACE, tables, 3, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+      long tables[4] = {a.tables.prolongations, a.tables.coarse_cells, a.tables.flux_entries, a.tables.prolongation_groups};
+      MPI_Allreduce(MPI_IN_PLACE, tables, 4, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
       EXPECT_GT(tables[0], 0) << c.name << ": prolongations";
       EXPECT_GT(tables[1], 0) << c.name << ": coarse buffer cells";
       EXPECT_GT(tables[2], 0) << c.name << ": flux-correction entries";
+      // Several rows share their parent's stencil; a group holds at most prolongation_group_rows.
+      EXPECT_GT(tables[3], 0) << c.name << ": prolongation groups";
+      EXPECT_LT(tables[3], tables[0]) << c.name << ": prolongation groups";
+      EXPECT_GE(pbxshock::prolongation_group_rows * tables[3], tables[0]) << c.name << ": prolongation groups";
     }
     const pbxshock::MemoryEstimate e = pbxshock::estimate_run_memory(config, world_size(), a.local_patches, &a.tables);
     const double estimated = e.views();

@@ -27,7 +27,7 @@
 //   most 9/32 W in 2D (W/8 per slope, W/32 for the cross term) and 15/32 W in 3D, so a
 //   positive variable stays positive for any smooth_range below 32/47 = 0.68 (the deck
 //   allows up to 0.5). A regrid's children (real cells) keep the strict bound.
-// - a state with species (prolong_state): the density and every partial density rho Y_i
+// - a state with species (prolong_children): the density and every partial density rho Y_i
 //   share one factor, the smallest of theirs. The central departures are linear in the
 //   coarse values, so the children's rho Y_i then sum to the child's rho whenever the coarse
 //   cells' do; a factor of each variable's own let the mass fractions of a child drift from
@@ -59,7 +59,7 @@ struct ProlongationStencil {
   Real lo, hi;               // the cell and its face neighbours: the bound
   Real wide_lo, wide_hi;     // the whole stencil, diagonal neighbours too: the smooth-range test
 
-  ProlongationStencil() = default;  // for arrays of them (prolong_state_in)
+  ProlongationStencil() = default;  // for arrays of them (prolong_children_in)
   template <class CoarseAt>
   KOKKOS_INLINE_FUNCTION explicit ProlongationStencil(const CoarseAt& at) : centre(at(0, 0, 0)), lo(centre), hi(centre) {
     for (int d = 0; d < DIM; ++d) {
@@ -107,13 +107,25 @@ struct ProlongationStencil {
   KOKKOS_INLINE_FUNCTION Real limiter_factor(Real smooth_range = 0) const {
     const Real magnitude = wide_hi > -wide_lo ? wide_hi : -wide_lo;
     if (wide_hi - wide_lo <= smooth_range * magnitude && smooth_range > 0) return 1;
-    Real theta = 1;
+    // Only the children with the largest and the smallest departure can set the factor: for
+    // hi - centre >= 0 a rounded quotient (hi - centre) / d does not grow with d, and
+    // centre + d > hi holds for the largest d if for any. So two divisions, not one per child,
+    // give the same factor bit for bit (9 % of the ghost prolongation's time on the refined
+    // corner deck, measured before it built one stencil per parent).
+    Real up = 0, down = 0;  // the largest positive and the most negative departure
     for (int c = 0; c < (1 << DIM); ++c) {
       const Real departure = central_child(c & 1, (c >> 1) & 1, (c >> 2) & 1) - centre;
       // Plain comparisons, not math::fmin/fmax: their NaN handling made the pass 1.7 times dearer.
-      const Real bound = departure > 0 && centre + departure > hi   ? (hi - centre) / departure
-                         : departure < 0 && centre + departure < lo ? (lo - centre) / departure
-                                                                    : Real(1);
+      up = departure > up ? departure : up;
+      down = departure < down ? departure : down;
+    }
+    Real theta = 1;
+    if (up > 0 && centre + up > hi) {
+      const Real bound = (hi - centre) / up;
+      theta = bound < theta ? bound : theta;
+    }
+    if (down < 0 && centre + down < lo) {
+      const Real bound = (lo - centre) / down;
       theta = bound < theta ? bound : theta;
     }
     return theta;
@@ -145,15 +157,20 @@ KOKKOS_INLINE_FUNCTION Real prolonged_value(const CoarseAt& at, int dim, int cx,
   return prolonged_value_in<3>(at, cx, cy, cz, slope, smooth_range);
 }
 
-// Every variable of child (cx, cy, cz) of a pack with nv variables: at(v, ox, oy, oz) reads
-// variable v of the coarse cell at that offset, store(v, value) writes the child's. With
-// species0 > 0 (the species follow the hydro variables; -1 without) and the limited slope,
-// the density (variable 0) and the partial densities (variables species0 to nv - 1) share the
-// smallest of their limiter factors (see the file comment); every other variable, and every
-// other slope, is prolonged as prolonged_value.
-template <int DIM, class VarAt, class Store>
-KOKKOS_INLINE_FUNCTION void prolong_state_in(const VarAt& at, int nv, int species0, int cx, int cy, int cz,
-                                             ProlongationSlope slope, const Store& store, Real smooth_range) {
+// Every variable of `count` children of one coarse cell, in a pack with nv variables:
+// at(v, ox, oy, oz) reads variable v of the coarse cell at that offset, child_bits(r) gives
+// child r's position (bit d set for the upper half along d), store(r, v, value) writes it.
+// Each variable's stencil and limiter factor depend on the coarse cell alone, so they are
+// built once for all its children (the ghost prolongation, which lists a parent's ghost
+// children together, was bound by rebuilding them per child). With species0 > 0 (the species
+// follow the hydro variables; -1 without) and the limited slope, the density (variable 0) and
+// the partial densities (variables species0 to nv - 1) share the smallest of their limiter
+// factors (see the file comment); every other variable, and every other slope, is prolonged
+// as prolonged_value.
+template <int DIM, class VarAt, class ChildBits, class Store>
+KOKKOS_INLINE_FUNCTION void prolong_children_in(const VarAt& at, int nv, int species0, int count,
+                                                const ChildBits& child_bits, ProlongationSlope slope, const Store& store,
+                                                Real smooth_range) {
   // Every layout with species holds Tarver's four (core/var_layout.hpp): the tied variables'
   // stencils, built once for the factor, are kept for their children.
   const bool tied = species0 > 0 && nv - species0 <= tarver_species && slope == ProlongationSlope::limited;
@@ -167,20 +184,45 @@ KOKKOS_INLINE_FUNCTION void prolong_state_in(const VarAt& at, int nv, int specie
       tied_theta = theta < tied_theta ? theta : tied_theta;
     }
   for (int v = 0; v < nv; ++v) {
-    if (tied && v == 0) store(v, kept[0].limited_child(cx, cy, cz, tied_theta));
-    else if (tied && v >= species0) store(v, kept[1 + v - species0].limited_child(cx, cy, cz, tied_theta));
-    else
-      store(v, prolonged_value_in<DIM>([&](int ox, int oy, int oz) { return at(v, ox, oy, oz); }, cx, cy, cz, slope,
-                                       smooth_range));
+    if (slope == ProlongationSlope::bit_flags) {
+      const Real parent = at(v, 0, 0, 0);
+      for (int r = 0; r < count; ++r) store(r, v, parent);
+      continue;
+    }
+    // central: the stencil's central children; otherwise limited by theta.
+    auto store_children = [&](const ProlongationStencil<DIM>& st, bool central, Real theta) {
+      for (int r = 0; r < count; ++r) {
+        const int b = child_bits(r);
+        store(r, v, central ? st.central_child(b & 1, (b >> 1) & 1, (b >> 2) & 1)
+                            : st.limited_child(b & 1, (b >> 1) & 1, (b >> 2) & 1, theta));
+      }
+    };
+    if (tied && (v == 0 || v >= species0)) {
+      store_children(kept[v == 0 ? 0 : 1 + v - species0], false, tied_theta);
+    } else {
+      const ProlongationStencil<DIM> st([&](int ox, int oy, int oz) { return at(v, ox, oy, oz); });
+      if (slope == ProlongationSlope::central) store_children(st, true, 1);
+      else store_children(st, false, st.limiter_factor(smooth_range));
+    }
   }
 }
 
+template <class VarAt, class ChildBits, class Store>
+KOKKOS_INLINE_FUNCTION void prolong_children(const VarAt& at, int dim, int nv, int species0, int count,
+                                             const ChildBits& child_bits, ProlongationSlope slope, const Store& store,
+                                             Real smooth_range = 0) {
+  if (dim == 1) prolong_children_in<1>(at, nv, species0, count, child_bits, slope, store, smooth_range);
+  else if (dim == 2) prolong_children_in<2>(at, nv, species0, count, child_bits, slope, store, smooth_range);
+  else prolong_children_in<3>(at, nv, species0, count, child_bits, slope, store, smooth_range);
+}
+
+// One child (cx, cy, cz) (each 0 or 1) of prolong_children: store(v, value).
 template <class VarAt, class Store>
 KOKKOS_INLINE_FUNCTION void prolong_state(const VarAt& at, int dim, int nv, int species0, int cx, int cy, int cz,
                                           ProlongationSlope slope, const Store& store, Real smooth_range = 0) {
-  if (dim == 1) prolong_state_in<1>(at, nv, species0, cx, cy, cz, slope, store, smooth_range);
-  else if (dim == 2) prolong_state_in<2>(at, nv, species0, cx, cy, cz, slope, store, smooth_range);
-  else prolong_state_in<3>(at, nv, species0, cx, cy, cz, slope, store, smooth_range);
+  const int bits = cx | (cy << 1) | (cz << 2);
+  prolong_children(at, dim, nv, species0, 1, [&](int) { return bits; }, slope,
+                   [&](int, int v, Real value) { store(v, value); }, smooth_range);
 }
 
 // Calls visit(i, j, k) for the 2^dim children of a coarse cell, i, j, k in {0, 1} (0 beyond

@@ -123,49 +123,61 @@ void fill_ghosts(const GhostMap& map, const Pack5& u, const VarLayout& layout, c
   if (every_patch) par_for_1d("fill_ghosts", map.size(layers), fill_entry);
   else par_for_1d_dynamic("fill_ghosts", map.size(layers), fill_entry);
 
-  // Prolongation (a refined mesh only), from the coarse buffer the entries above filled.
-  const long nprolong = map.prolongation_count(layers);
-  if (nprolong == 0) return;
+  // Prolongation (a refined mesh only), from the coarse buffer the entries above filled: one
+  // work item per group of a parent's ghost children (ghost_map.hpp).
+  const long ngroups = map.prolongation_group_count(layers);
+  if (ngroups == 0) return;
   const IntView2 p = map.prolongations;
-  const long stencil_prolongations = map.stencil_prolongations;
+  const IntView1 groups = map.prolongation_groups;
+  const long nrows = long(p.extent(0)), all_groups = long(groups.extent(0));
+  const long stencil_groups = map.stencil_prolongation_groups;
   const ProlongationSlope slope = bit_flags   ? ProlongationSlope::bit_flags
                                   : state_ops ? ProlongationSlope::limited
                                               : ProlongationSlope::central;
   const int species0 = state_ops ? vars.species0 : -1;  // rho and rho Y_i share one limiter factor
   const Real smooth_range = map.prolongation_smooth_range;
-  par_for_1d("prolong_ghosts", nprolong, KOKKOS_LAMBDA(const long n) {
-    const int patch = p(n, prolong_col::dst_patch);
+  par_for_1d("prolong_ghosts", ngroups, KOKKOS_LAMBDA(const long g) {
+    const long first = groups(g);
+    const int count = int((g + 1 < all_groups ? groups(g + 1) : nrows) - first);
+    const int patch = p(first, prolong_col::dst_patch);
     if (!every_patch) {
       if (!any_receiver && !receivers(patch)) return;
-      if (n >= stencil_prolongations && !any_deep && !deep_receivers(patch)) return;
+      if (g >= stencil_groups && !any_deep && !deep_receivers(patch)) return;
     }
-    const int child = p(n, prolong_col::child);
-    Real* q = data + long(patch) * nv * ncell + p(n, prolong_col::dst_cell);
+    PBX_DEVICE_ASSERT(count >= 1 && count <= prolongation_group_rows, "ghost map: a prolongation group's size out of range");
+    Real* q = data + long(patch) * nv * ncell;
+    int cell[prolongation_group_rows], bits[prolongation_group_rows];
+    for (int r = 0; r < count; ++r) {
+      cell[r] = p(first + r, prolong_col::dst_cell);
+      bits[r] = p(first + r, prolong_col::child);
+    }
     // The coarse-buffer offsets of the parent, its face and its plane-diagonal neighbours
-    // (those within dim), read from the map once for every variable.
+    // (those within dim), the same for every row of the group, read once.
     long slot[prolong_col::count];
-    slot[prolong_col::parent] = long(p(n, prolong_col::parent)) * nv;
-    for (int c = prolong_col::below; c < prolong_col::below + 2 * dim; ++c) slot[c] = long(p(n, c)) * nv;
-    for (int c = prolong_col::diagonal; c < prolong_col::diagonal + 2 * dim * (dim - 1); ++c) slot[c] = long(p(n, c)) * nv;
+    slot[prolong_col::parent] = long(p(first, prolong_col::parent)) * nv;
+    for (int c = prolong_col::below; c < prolong_col::below + 2 * dim; ++c) slot[c] = long(p(first, c)) * nv;
+    for (int c = prolong_col::diagonal; c < prolong_col::diagonal + 2 * dim * (dim - 1); ++c) slot[c] = long(p(first, c)) * nv;
     // Variable v of the coarse cell at offset (ox, oy, oz) from the parent: only the parent,
     // its face neighbours and its diagonal neighbours in a plane of two axes are asked for.
     auto at = [&](int v, int ox, int oy, int oz) {
       const int o[3] = {ox, oy, oz};
-      int column = prolong_col::parent, first = -1;
+      int column = prolong_col::parent, first_axis = -1;
       for (int d = 0; d < 3; ++d) {
         if (o[d] == 0) continue;
-        if (first < 0) {
+        if (first_axis < 0) {
           column = o[d] < 0 ? prolong_col::below_slot(d) : prolong_col::above_slot(d);
-          first = d;
+          first_axis = d;
         } else {
-          column = prolong_col::diagonal_slot(prolong_col::plane_of(first, d), o[first] > 0, o[d] > 0);
+          column = prolong_col::diagonal_slot(prolong_col::plane_of(first_axis, d), o[first_axis] > 0, o[d] > 0);
         }
       }
       return coarse[slot[column] + v];
     };
-    prolong_state(at, dim, nv, species0, child & 1, (child >> 1) & 1, (child >> 2) & 1, slope,
-                  [&](int v, Real value) { q[v * ncell] = value; }, smooth_range);
-    if (state_ops) apply_boundary_ops(q, ncell, p(n, prolong_col::ops), nv, vars, side_velocity, side_inflow);
+    prolong_children(at, dim, nv, species0, count, [&](int r) { return bits[r]; }, slope,
+                     [&](int r, int v, Real value) { q[v * ncell + cell[r]] = value; }, smooth_range);
+    if (state_ops)
+      for (int r = 0; r < count; ++r)
+        apply_boundary_ops(q + cell[r], ncell, p(first + r, prolong_col::ops), nv, vars, side_velocity, side_inflow);
   });
 }
 

@@ -65,6 +65,12 @@ constexpr int remote_source = -1;
 enum class GhostLayers { all, stencil };
 constexpr int stencil_ghost_layers = eno3_ghosts;
 
+// The most rows a prolongation group holds. A parent has 2^dim children, but a zero-gradient
+// (outflow) side maps every ghost layer beyond it onto the same child, so one coarse cell can
+// serve more ghost cells (10 on the adaptive Riemann deck's outflow sides, 2D); those are
+// split into groups of at most this many.
+constexpr int prolongation_group_rows = 8;
+
 struct GhostMap {
   // (n, ghost_col::count); cells are flat (k, j, i) offsets. The coarse-buffer entries come
   // first (every fill runs them), then the entries of the stencil layers (patch by patch),
@@ -75,6 +81,12 @@ struct GhostMap {
   // them those are. Run after `entries`, from the coarse buffer they filled.
   IntView2 prolongations;
   long stencil_prolongations = 0;
+  // The rows in groups of one patch's ghost cells prolonged from one coarse cell (consecutive
+  // rows, at most prolongation_group_rows, no group across the stencil and the deeper layers):
+  // the first row of each, in row order, and how many groups the stencil layers' rows make.
+  // The fill prolongs a group at a time, its coarse stencil built once.
+  IntView1 prolongation_groups;
+  long stencil_prolongation_groups = 0;
   // The coarse cells that prolongation reads, vars.nvar values per slot: the coarser
   // neighbours' cells (copied), this rank's or a finer neighbour's cells restricted, each
   // mapped through the physical boundaries first.
@@ -94,6 +106,9 @@ struct GhostMap {
   long size(GhostLayers layers) const { return layers == GhostLayers::all ? size() : stencil_entries; }
   long prolongation_count(GhostLayers layers) const {
     return layers == GhostLayers::all ? long(prolongations.extent(0)) : stencil_prolongations;
+  }
+  long prolongation_group_count(GhostLayers layers) const {
+    return layers == GhostLayers::all ? long(prolongation_groups.extent(0)) : stencil_prolongation_groups;
   }
 };
 

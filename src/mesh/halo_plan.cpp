@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <map>
+#include <utility>
 #include <string>
 
 #include "core/error.hpp"
@@ -202,11 +203,15 @@ PatchGhosts patch_ghosts(const Forest& tree, const PatchShape& s, const Boundary
 
 void count_halo_tables(const Forest& tree, const std::vector<int>& partition, const PatchShape& shape,
                        const BoundaryConditions& bc, int rank, MeshTableSizes& sizes) {
-  sizes.ghost_entries = sizes.prolongations = sizes.coarse_cells = 0;
+  sizes.ghost_entries = sizes.prolongations = sizes.prolongation_groups = sizes.coarse_cells = 0;
   for (int gid = partition[rank]; gid < partition[rank + 1]; ++gid) {
     const PatchGhosts ghosts = patch_ghosts(tree, shape, bc, gid);
     sizes.ghost_entries += long(ghosts.copies.size());
     sizes.prolongations += long(ghosts.prolongs.size());
+    // build_halo_plan's groups: a parent's children in the stencil layers, and in the deeper.
+    std::map<std::pair<bool, int>, long> rows;
+    for (const ProlongRequest& r : ghosts.prolongs) ++rows[{r.layer <= stencil_ghost_layers, r.parent}];
+    for (const auto& [key, n] : rows) sizes.prolongation_groups += (n + prolongation_group_rows - 1) / prolongation_group_rows;
     sizes.coarse_cells += ghosts.coarse_cells;
   }
 }
@@ -298,17 +303,31 @@ HaloPlan build_halo_plan(const Forest& tree, const std::vector<int>& partition, 
     for (int c = 0; c < ghost_col::count; ++c) he(n, c) = entries[n][c];
   Kokkos::deep_copy(plan.map.entries, he);
 
+  // The stencil layers' rows first, then the deeper ones; within each, grouped by parent slot
+  // (slots are per patch, so a group is one patch's), in the order the cells were listed, at
+  // most prolongation_group_rows to a group.
+  std::vector<size_t> order(prolongs.size());
+  for (size_t n = 0; n < order.size(); ++n) order[n] = n;
+  auto group_key = [&](size_t n) { return std::make_pair(!prolong_in_stencil[n], prolongs[n][prolong_col::parent]); };
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return group_key(a) < group_key(b); });
   plan.map.prolongations = IntView2("ghost_prolongations", prolongs.size(), prolong_col::count);
   auto hp = Kokkos::create_mirror_view(plan.map.prolongations);
-  long n_out = 0;
-  for (int pass = 0; pass < 2; ++pass)
-    for (size_t n = 0; n < prolongs.size(); ++n)
-      if (prolong_in_stencil[n] == (pass == 0)) {
-        for (int c = 0; c < prolong_col::count; ++c) hp(n_out, c) = prolongs[n][c];
-        ++n_out;
-      }
+  std::vector<int> group_starts;
+  for (size_t n_out = 0; n_out < order.size(); ++n_out) {
+    const size_t n = order[n_out];
+    for (int c = 0; c < prolong_col::count; ++c) hp(n_out, c) = prolongs[n][c];
+    if (n_out == 0 || group_key(order[n_out - 1]) != group_key(n) ||
+        long(n_out) - group_starts.back() == prolongation_group_rows) {
+      group_starts.push_back(int(n_out));
+      if (prolong_in_stencil[n]) ++plan.map.stencil_prolongation_groups;
+    }
+  }
   Kokkos::deep_copy(plan.map.prolongations, hp);
   plan.map.stencil_prolongations = long(std::count(prolong_in_stencil.begin(), prolong_in_stencil.end(), true));
+  plan.map.prolongation_groups = IntView1("ghost_prolongation_groups", group_starts.size());
+  auto hg = Kokkos::create_mirror_view(plan.map.prolongation_groups);
+  for (size_t g = 0; g < group_starts.size(); ++g) hg(g) = group_starts[g];
+  Kokkos::deep_copy(plan.map.prolongation_groups, hg);
   plan.map.coarse_buffer = RealView1("ghost_coarse_buffer", long(coarse_slots) * nvar);
 
   plan.send_entries = IntView2("halo_send_entries", sends.size(), 3);

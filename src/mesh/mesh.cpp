@@ -92,6 +92,7 @@ MeshTableSizes Mesh::table_sizes() const {
   MeshTableSizes t;
   t.ghost_entries = long(halo_.map.entries.extent(0));
   t.prolongations = long(halo_.map.prolongations.extent(0));
+  t.prolongation_groups = long(halo_.map.prolongation_groups.extent(0));
   t.coarse_cells = vars_.nvar > 0 ? long(halo_.map.coarse_buffer.extent(0)) / vars_.nvar : 0;
   t.flux_entries = long(flux_correction_.map.entries.extent(0));
   t.flux_sends = long(flux_correction_.send_entries.extent(0));

@@ -59,10 +59,11 @@ struct FluxCorrectionPlan {
 
 // The lengths of a rank's halo and flux-correction tables, which on a refined mesh depend on
 // the tree's shape, not only on the patch count: ghost-map entries (copied ghost cells and
-// coarse-buffer cells), prolonged ghost cells, coarse-buffer cells, flux-correction entries
-// and sends. The memory estimate sizes a refined mesh's views by them (run/memory_estimate.hpp).
+// coarse-buffer cells), prolonged ghost cells and their groups (ghost_map.hpp), coarse-buffer
+// cells, flux-correction entries and sends. The memory estimate sizes a refined mesh's views by
+// them (run/memory_estimate.hpp).
 struct MeshTableSizes {
-  long ghost_entries = 0, prolongations = 0, coarse_cells = 0;
+  long ghost_entries = 0, prolongations = 0, prolongation_groups = 0, coarse_cells = 0;
   long flux_entries = 0, flux_sends = 0;
   bool flux_work() const { return flux_entries > 0 || flux_sends > 0; }
 };

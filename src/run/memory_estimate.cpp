@@ -110,10 +110,11 @@ MemoryEstimate estimate_memory(const MeshSpec& mesh, const MaterialModel& materi
   uniform.ghost_entries = long(np * ghosts);
   const MeshTableSizes& t = tables ? *tables : uniform;
   const double entries = double(t.ghost_entries);
-  // + piston velocities and inflow states, the prolongation table and the coarse buffer (the
-  // halo layout's values per cell: this material's with one).
+  // + piston velocities and inflow states, the prolongation table and its groups, and the
+  // coarse buffer (the halo layout's values per cell: this material's with one).
   view("ghost map", view_bytes(entries * ghost_col::count * sizeof(int)) + view_bytes(6 * real) + view_bytes(12 * real) +
                         view_bytes(double(t.prolongations) * prolong_col::count * sizeof(int)) +
+                        view_bytes(double(t.prolongation_groups) * sizeof(int)) +
                         view_bytes(double(t.coarse_cells) * nvar * real));
   // The flux correction plan: its entry and send lists (its buffers are allocated only where
   // messages are); with work, the boundary face fluxes of every direction the solver stores.
