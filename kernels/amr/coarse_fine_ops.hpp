@@ -136,27 +136,6 @@ struct ProlongationStencil {
   }
 };
 
-// The value of child (cx, cy, cz) (each 0 or 1; 0 on axes beyond dim) of the coarse cell
-// at(0, 0, 0), from that cell, its face neighbours at(+-1, 0, 0), ... and, for the cross
-// terms, its diagonal neighbours at(+-1, +-1, 0), ...
-// smooth_range: see the file comment (limited slopes only; 0: the strict bound everywhere).
-template <int DIM, class CoarseAt>
-KOKKOS_INLINE_FUNCTION Real prolonged_value_in(const CoarseAt& at, int cx, int cy, int cz, ProlongationSlope slope,
-                                               Real smooth_range = 0) {
-  if (slope == ProlongationSlope::bit_flags) return at(0, 0, 0);
-  const ProlongationStencil<DIM> s(at);
-  if (slope == ProlongationSlope::central) return s.central_child(cx, cy, cz);
-  return s.limited_child(cx, cy, cz, s.limiter_factor(smooth_range));
-}
-
-template <class CoarseAt>
-KOKKOS_INLINE_FUNCTION Real prolonged_value(const CoarseAt& at, int dim, int cx, int cy, int cz,
-                                            ProlongationSlope slope, Real smooth_range = 0) {
-  if (dim == 1) return prolonged_value_in<1>(at, cx, cy, cz, slope, smooth_range);
-  if (dim == 2) return prolonged_value_in<2>(at, cx, cy, cz, slope, smooth_range);
-  return prolonged_value_in<3>(at, cx, cy, cz, slope, smooth_range);
-}
-
 // Every variable of `count` children of one coarse cell, in a pack with nv variables:
 // at(v, ox, oy, oz) reads variable v of the coarse cell at that offset, child_bits(r) gives
 // child r's position (bit d set for the upper half along d), store(r, v, value) writes it.
@@ -165,8 +144,8 @@ KOKKOS_INLINE_FUNCTION Real prolonged_value(const CoarseAt& at, int dim, int cx,
 // children together, was bound by rebuilding them per child). With species0 > 0 (the species
 // follow the hydro variables; -1 without) and the limited slope, the density (variable 0) and
 // the partial densities (variables species0 to nv - 1) share the smallest of their limiter
-// factors (see the file comment); every other variable, and every other slope, is prolonged
-// as prolonged_value.
+// factors (see the file comment); every other variable takes its own factor (limited), its
+// central children (central) or its parent's value (bit flags).
 template <int DIM, class VarAt, class ChildBits, class Store>
 KOKKOS_INLINE_FUNCTION void prolong_children_in(const VarAt& at, int nv, int species0, int count,
                                                 const ChildBits& child_bits, ProlongationSlope slope, const Store& store,
@@ -223,6 +202,20 @@ KOKKOS_INLINE_FUNCTION void prolong_state(const VarAt& at, int dim, int nv, int 
   const int bits = cx | (cy << 1) | (cz << 2);
   prolong_children(at, dim, nv, species0, 1, [&](int) { return bits; }, slope,
                    [&](int, int v, Real value) { store(v, value); }, smooth_range);
+}
+
+// The value of child (cx, cy, cz) (each 0 or 1; 0 on axes beyond dim) of the coarse cell
+// at(0, 0, 0), from that cell, its face neighbours at(+-1, 0, 0), ... and, for the cross
+// terms, its diagonal neighbours at(+-1, +-1, 0), ...: prolong_children for one variable and
+// one child, so the operator tests exercise the ghost fill's and the regrid's code.
+// smooth_range: see the file comment (limited slopes only; 0: the strict bound everywhere).
+template <class CoarseAt>
+KOKKOS_INLINE_FUNCTION Real prolonged_value(const CoarseAt& at, int dim, int cx, int cy, int cz,
+                                            ProlongationSlope slope, Real smooth_range = 0) {
+  Real value = 0;
+  prolong_state([&](int, int ox, int oy, int oz) { return at(ox, oy, oz); }, dim, 1, -1, cx, cy, cz, slope,
+                [&](int, Real v) { value = v; }, smooth_range);
+  return value;
 }
 
 // Calls visit(i, j, k) for the 2^dim children of a coarse cell, i, j, k in {0, 1} (0 beyond

@@ -8,8 +8,8 @@
 
 #include <algorithm>
 #include <map>
-#include <utility>
 #include <string>
+#include <utility>
 
 #include "core/error.hpp"
 #include "mesh/weighted_partition.hpp"
